@@ -1,0 +1,41 @@
+// ESLint flat config. The import rules below enforce the layer direction of DESIGN.md section 1:
+// core <- {choreographers, behavior, assets} <- viewer <- runtime <- editor.
+import js from '@eslint/js';
+import tseslint from 'typescript-eslint';
+
+const three = { group: ['three', 'three/*'], message: 'Only src/viewer and above (and choreographer adapters) may import three.js.' };
+const react = { group: ['react', 'react/*', 'react-dom', 'react-dom/*', '@xyflow/*', 'zustand', 'zustand/*'], message: 'Only src/editor imports React.' };
+const layer = (name) => ({ group: [`**/${name}`, `**/${name}/**`], message: `This layer may not import src/${name} (DESIGN.md section 1).` });
+
+/** no-restricted-imports for one folder: the patterns it must not import. */
+function restrict(files, patterns) {
+  return { files, rules: { 'no-restricted-imports': ['error', { patterns }] } };
+}
+
+export default tseslint.config(
+  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'public/**'] },
+  js.configs.recommended,
+  ...tseslint.configs.recommended,
+  {
+    languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { console: 'readonly', process: 'readonly', window: 'readonly', document: 'readonly', performance: 'readonly', URL: 'readonly', setTimeout: 'readonly', clearTimeout: 'readonly', requestAnimationFrame: 'readonly', globalThis: 'readonly' } },
+    rules: {
+      'max-lines': ['error', { max: 600, skipBlankLines: false, skipComments: false }],
+      'no-eval': 'error',
+      'no-implied-eval': 'error',
+      'no-new-func': 'error',
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+      '@typescript-eslint/consistent-type-imports': 'error',
+    },
+  },
+  restrict(['src/core/**'], [three, react, layer('choreographers'), layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
+  {
+    files: ['src/core/**'],
+    languageOptions: { globals: { window: 'off', document: 'off', requestAnimationFrame: 'off' } },
+    rules: { 'no-restricted-globals': ['error', 'window', 'document', 'navigator', 'requestAnimationFrame', 'HTMLElement'] },
+  },
+  restrict(['src/choreographers/**'], [react, layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
+  restrict(['src/behavior/**'], [three, react, layer('choreographers'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
+  restrict(['src/assets/**'], [react, layer('choreographers'), layer('behavior'), layer('viewer'), layer('runtime'), layer('editor')]),
+  restrict(['src/viewer/**'], [react, layer('runtime'), layer('editor')]),
+  restrict(['src/runtime/**'], [react, layer('editor')]),
+);

@@ -1,0 +1,4 @@
+/** Flat vec3 and quaternion math on typed arrays with offsets. Allocates: no. */
+export * from './vec3.ts';
+export * from './quat.ts';
+export * from './mat4.ts';

@@ -1,0 +1,5 @@
+/** Pose buffers, the n-way blend and parameter smoothing. */
+export * from './pose.ts';
+export * from './blend.ts';
+export * from './karcher.ts';
+export * from './smoothing.ts';

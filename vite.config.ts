@@ -1,0 +1,14 @@
+import { defineConfig } from 'vite';
+
+/** Cross-origin isolation, so SharedArrayBuffer is available to the pose workers. */
+const isolationHeaders = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+};
+
+export default defineConfig({
+  server: { port: 5173, strictPort: true, headers: isolationHeaders },
+  preview: { port: 4173, strictPort: true, headers: isolationHeaders },
+  build: { target: 'es2022', sourcemap: true },
+  worker: { format: 'es' },
+});
