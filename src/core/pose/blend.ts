@@ -103,6 +103,18 @@ export function blendPoses(
   out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, layout: BlendLayout,
   scratch: BlendScratch, rest: SkeletonDef, refValid: boolean,
 ): void {
+  blendLinearJs(out, inputs, weights, layout, scratch, refValid);
+  blendPostLinear(out, inputs, weights, layout, scratch, rest);
+}
+
+/**
+ * The linear pass: the normalized weighted average over the union joints (the part the
+ * WebAssembly kernel replaces, see wasm/blend.wat). Allocates: no.
+ */
+function blendLinearJs(
+  out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, layout: BlendLayout,
+  scratch: BlendScratch, refValid: boolean,
+): void {
   const union = layout.union, firstOwner = layout.firstOwner;
   const accT = scratch.accT, accR = scratch.accR, wsum = scratch.wsum;
   const ot = out.t, or = out.r;
@@ -138,8 +150,25 @@ export function blendPoses(
       or[j4] = src.r[j4]; or[j4 + 1] = src.r[j4 + 1]; or[j4 + 2] = src.r[j4 + 2]; or[j4 + 3] = src.r[j4 + 3];
     }
   }
+}
+
+/**
+ * The steps of {@link blendPoses} after its linear pass, on `out` as that pass left it: the
+ * accurate mode's Gauss-Newton steps (when `layout.accurateSteps` > 0), the scalar channels,
+ * then the additive inputs. Lets another linear pass (the WebAssembly kernel) share them.
+ * Writes `out.r` (union and additive joints), `out.t` (additive joints), `out.channels` and
+ * `out.hasChannel`. Allocates: no.
+ */
+export function blendPostLinear(
+  out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, layout: BlendLayout,
+  scratch: BlendScratch, rest: SkeletonDef,
+): void {
   if (layout.accurateSteps > 0) karcherRefine(out, inputs, weights, layout, scratch);
   blendChannels(out, inputs, weights, layout);
+  // Joints only additive inputs own start from rest each call; else the layer compounds.
+  for (let i = 0; i < layout.nInputs; i++) {
+    if (layout.additive[i] === 1) restUnowned(out, layout.lists[i], layout.firstOwner, rest);
+  }
   for (let i = 0; i < layout.nInputs; i++) {
     const w = weights[i];
     if (layout.additive[i] !== 1 || !(w > 0)) continue;
@@ -162,6 +191,18 @@ function accumulateInput(
     accR[j4] += x * s; accR[j4 + 1] += y * s; accR[j4 + 2] += z * s; accR[j4 + 3] += qw * s;
     accT[j3] += it[j3] * w; accT[j3 + 1] += it[j3 + 1] * w; accT[j3 + 2] += it[j3 + 2] * w;
     wsum[j] += w;
+  }
+}
+
+/** Writes the rest pose into the listed joints that no non-additive input owns. */
+function restUnowned(out: Pose, list: Int16Array, firstOwner: Int16Array, rest: SkeletonDef): void {
+  const rt = rest.restT, rr = rest.restR, ot = out.t, or = out.r;
+  for (let k = 0; k < list.length; k++) {
+    const j = list[k];
+    if (firstOwner[j] >= 0) continue;
+    const j3 = 3 * j, j4 = 4 * j;
+    ot[j3] = rt[j3]; ot[j3 + 1] = rt[j3 + 1]; ot[j3 + 2] = rt[j3 + 2];
+    or[j4] = rr[j4]; or[j4 + 1] = rr[j4 + 1]; or[j4 + 2] = rr[j4 + 2]; or[j4 + 3] = rr[j4 + 3];
   }
 }
 

@@ -1,0 +1,2 @@
+/** The aim offset choreographer. */
+export * from './aim-offset.ts';

@@ -1,0 +1,147 @@
+/**
+ * The clip player: a generator that plays one clip at a time from the clip library on its
+ * shadow's joints, loops or holds at the end, and broadcasts the clip's named events
+ * (footstep, grab, release, ...) as it plays through them.
+ *
+ * Messages: `play` { clip?, time? } starts a clip (or restarts the current one), `stop`
+ * freezes it, `speed` { value } sets the playback rate. Status: "playing", "done" (a
+ * non-looping clip reached its end), "stopped" or "empty".
+ */
+import { bindClip, sampleClip, type BoundClip, type ClipLibrary } from '../../core/clip/index.ts';
+import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
+import type { Pose } from '../../core/pose/index.ts';
+import { namedMask, type SkeletonDef } from '../../core/skeleton/index.ts';
+import { z } from '../../core/zod.ts';
+
+/** Parameters of a clip player node. */
+export const ClipPlayerParamsSchema = z.strictObject({
+  /** The clip to start with; none plays until a `play` message names one. */
+  clip: z.string().max(256).optional(),
+  /** Playback rate; 1 = authored speed. */
+  speed: z.number().finite().default(1),
+  /** Overrides the clip's own loop flag. */
+  loop: z.boolean().optional(),
+  /** Start time in seconds. */
+  startTime: z.number().finite().default(0),
+  /** Start at a random phase drawn from the character's RNG on the first frame. */
+  randomPhase: z.boolean().default(false),
+});
+/** Parsed clip player parameters. */
+export type ClipPlayerParams = z.infer<typeof ClipPlayerParamsSchema>;
+
+/** The clip player's plain-data state. */
+export interface ClipPlayerState {
+  clip: string;
+  /** Clip time in seconds of the next sample. */
+  time: number;
+  speed: number;
+  playing: boolean;
+  done: boolean;
+  started: boolean;
+}
+
+interface EventMessage extends Message {
+  readonly type: 'clipEvent';
+  readonly data: { readonly clip: string; readonly event: string; readonly time: number; readonly choreographer: string };
+}
+
+class ClipPlayer implements Choreographer {
+  readonly state: ClipPlayerState;
+  private readonly bound = new Map<string, BoundClip | null>();
+  private readonly events = new Map<string, EventMessage[]>();
+
+  constructor(
+    private readonly params: ClipPlayerParams,
+    private readonly skeleton: SkeletonDef,
+    private readonly clips: ClipLibrary,
+    private readonly id: string,
+  ) {
+    this.state = {
+      clip: params.clip ?? '', time: params.startTime, speed: params.speed,
+      playing: params.clip !== undefined, done: false, started: false,
+    };
+  }
+
+  /** Binds a clip once, on first use (bind-time work, cached). */
+  private clipFor(name: string): BoundClip | null {
+    let b = this.bound.get(name);
+    if (b === undefined) {
+      const def = this.clips.get(name);
+      b = def ? bindClip(def, this.skeleton) : null;
+      this.bound.set(name, b);
+      this.events.set(name, (def?.events ?? []).map((e) => ({
+        type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: this.id },
+      })));
+    }
+    return b;
+  }
+
+  private loops(b: BoundClip): boolean {
+    return this.params.loop ?? b.clip.loop;
+  }
+
+  update(frame: FrameContext, shadow: Pose): void {
+    const s = this.state;
+    const b = s.clip === '' ? null : this.clipFor(s.clip);
+    if (b === null) return;
+    if (!s.started) {
+      s.started = true;
+      if (this.params.randomPhase && b.duration > 0) s.time = frame.rng.next() * b.duration;
+    }
+    sampleClip(b, s.time, shadow);
+    if (!s.playing) return;
+    const prev = s.time;
+    let next = prev + frame.dt * s.speed;
+    const loop = this.loops(b);
+    if (!loop && next >= b.duration) {
+      next = b.duration;
+      s.done = true;
+      s.playing = false;
+    }
+    this.broadcastEvents(frame, b, prev, next, loop);
+    s.time = loop && b.duration > 0 && next >= b.duration ? next - b.duration : next;
+  }
+
+  /** Broadcasts the events in [from, to) of clip time, across a loop's wrap. */
+  private broadcastEvents(frame: FrameContext, b: BoundClip, from: number, to: number, loop: boolean): void {
+    const list = this.events.get(this.state.clip);
+    if (!list || list.length === 0) return;
+    const d = b.duration;
+    for (let i = 0; i < list.length; i++) {
+      const t = list[i].data.time;
+      const hit = (t >= from && t < to) || (loop && to > d && t + d >= from && t + d < to) || (!loop && to >= d && t === d && from < d);
+      if (hit) frame.bus.broadcast(list[i]);
+    }
+  }
+
+  receive(message: Message): void {
+    const s = this.state;
+    const data = (message.data ?? {}) as { clip?: unknown; time?: unknown; value?: unknown };
+    if (message.type === 'play') {
+      if (typeof data.clip === 'string') s.clip = data.clip;
+      s.time = typeof data.time === 'number' && Number.isFinite(data.time) ? data.time : 0;
+      s.playing = s.clip !== '';
+      s.done = false;
+    } else if (message.type === 'stop') {
+      s.playing = false;
+    } else if (message.type === 'speed' && typeof data.value === 'number' && Number.isFinite(data.value)) {
+      s.speed = data.value;
+    }
+  }
+
+  status(): string {
+    if (this.state.clip === '') return 'empty';
+    if (this.state.done) return 'done';
+    return this.state.playing ? 'playing' : 'stopped';
+  }
+}
+
+/** The clip player type, registered as "clipPlayer". Default joints: the full body. */
+export const clipPlayerType: ChoreographerType<ClipPlayerParams> = {
+  type: 'clipPlayer',
+  kind: 'generator',
+  paramsSchema: ClipPlayerParamsSchema,
+  description: 'Plays clips from the library on its joints; broadcasts clip events.',
+  defaultJoints: (skeleton) => namedMask(skeleton, 'fullBody'),
+  create: (params, bind: BindContext) => new ClipPlayer(params, bind.skeleton, bind.clips, bind.id),
+};

@@ -1,0 +1,2 @@
+/** The clip player choreographer. */
+export * from './clip-player.ts';

@@ -1,0 +1,77 @@
+/**
+ * Clip binding and sampling. Binding resolves joint names to skeleton indices once; sampling
+ * then writes the clip's joints into a pose. Allocates: no (sampling).
+ */
+import type { Pose } from '../pose/index.ts';
+import type { SkeletonDef } from '../skeleton/index.ts';
+import type { ClipDef } from './clip-def.ts';
+
+/** A clip bound to a skeleton. `targets[c]` is the joint channel c writes, or -1. */
+export interface BoundClip {
+  readonly clip: ClipDef;
+  readonly targets: Int16Array;
+  /** The joints the clip animates on this skeleton, as a mask. */
+  readonly mask: Uint8Array;
+  /** Clip channels whose joint the skeleton lacks. */
+  readonly missing: readonly string[];
+  readonly duration: number;
+}
+
+/** Binds a clip to a skeleton by joint name, then by canonical bone name. Bind-time. */
+export function bindClip(clip: ClipDef, skeleton: SkeletonDef): BoundClip {
+  const n = clip.joints.length;
+  const targets = new Int16Array(n);
+  const mask = new Uint8Array(skeleton.parents.length);
+  const missing: string[] = [];
+  const humanoid = skeleton.humanoid as Record<string, number | undefined>;
+  for (let c = 0; c < n; c++) {
+    const name = clip.joints[c];
+    let j = skeleton.jointNames.indexOf(name);
+    if (j < 0) j = humanoid[name] ?? -1;
+    targets[c] = j;
+    if (j >= 0) mask[j] = 1;
+    else missing.push(name);
+  }
+  return { clip, targets, mask, missing, duration: clip.nFrames > 1 ? (clip.nFrames - 1) / clip.fps : 0 };
+}
+
+/**
+ * Samples `bound` at `time` seconds into `out` (only its joints), interpolating linearly
+ * between the two nearest samples (translations lerped, rotations nlerped along the shorter
+ * arc). Looping clips wrap; others clamp. Allocates: no.
+ */
+export function sampleClip(bound: BoundClip, time: number, out: Pose): void {
+  const clip = bound.clip;
+  const nf = clip.nFrames;
+  const nj = clip.joints.length;
+  const targets = bound.targets;
+  let f = time * clip.fps;
+  if (clip.loop && nf > 1) {
+    const span = nf - 1;
+    f = f - Math.floor(f / span) * span;
+  } else if (f < 0) f = 0;
+  else if (f > nf - 1) f = nf - 1;
+  let k0 = Math.floor(f);
+  if (k0 >= nf - 1) k0 = nf > 1 ? nf - 2 : 0;
+  const k1 = nf > 1 ? k0 + 1 : 0;
+  const a = nf > 1 ? f - k0 : 0;
+  const b = 1 - a;
+  const r = clip.r, t = clip.t, or = out.r, ot = out.t;
+  for (let c = 0; c < nj; c++) {
+    const j = targets[c];
+    if (j < 0) continue;
+    const i0 = (k0 * nj + c) * 4, i1 = (k1 * nj + c) * 4, j4 = 4 * j;
+    const x0 = r[i0], y0 = r[i0 + 1], z0 = r[i0 + 2], w0 = r[i0 + 3];
+    let x1 = r[i1], y1 = r[i1 + 1], z1 = r[i1 + 2], w1 = r[i1 + 3];
+    if (x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1 < 0) { x1 = -x1; y1 = -y1; z1 = -z1; w1 = -w1; }
+    const x = x0 * b + x1 * a, y = y0 * b + y1 * a, z = z0 * b + z1 * a, w = w0 * b + w1 * a;
+    const inv = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
+    or[j4] = x * inv; or[j4 + 1] = y * inv; or[j4 + 2] = z * inv; or[j4 + 3] = w * inv;
+    if (t !== undefined) {
+      const p0 = (k0 * nj + c) * 3, p1 = (k1 * nj + c) * 3, j3 = 3 * j;
+      ot[j3] = t[p0] * b + t[p1] * a;
+      ot[j3 + 1] = t[p0 + 1] * b + t[p1 + 1] * a;
+      ot[j3 + 2] = t[p0 + 2] * b + t[p1 + 2] * a;
+    }
+  }
+}

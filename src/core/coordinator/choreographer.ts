@@ -1,0 +1,124 @@
+/**
+ * The choreographer contract (DESIGN.md section 5) and the registry they are looked up in.
+ *
+ * A choreographer writes its private shadow each frame: a generator from nothing, a
+ * transformer from the input pose that the coordinator has copied into its shadow. Its
+ * state is plain data (numbers, strings, typed arrays, plain objects and arrays of those)
+ * in `state`, so a snapshot can copy it; everything else it holds is derived at bind time.
+ */
+import type { ClipLibrary } from '../clip/index.ts';
+import type { Pose } from '../pose/index.ts';
+import type { SkeletonDef } from '../skeleton/index.ts';
+import type { z } from '../zod.ts';
+
+/** Generator (no input) or transformer (one input pose). */
+export type ChoreographerKind = 'generator' | 'transformer';
+
+/** A command or a broadcast: a type and an optional plain-data payload. */
+export interface Message {
+  readonly type: string;
+  readonly data?: unknown;
+}
+
+/** Where a character's root is and how it moves (navigation owns it). Units: m, m/s, rad, rad/s. */
+export interface RootState {
+  /** World position, 3 floats. */
+  readonly position: Float64Array;
+  /** World velocity, 3 floats. */
+  readonly velocity: Float64Array;
+  /** Heading in radians about +Y; 0 faces +Z. */
+  heading: number;
+  /** Angular velocity about +Y in rad/s. */
+  angularVelocity: number;
+}
+
+/** Publishes broadcasts; they reach every choreographer and listener at the next frame. */
+export interface BroadcastSink {
+  broadcast(message: Message): void;
+}
+
+/** A seeded random stream (the world gives each character its own). */
+export interface RandomSource {
+  /** Uniform in [0, 1). */
+  next(): number;
+}
+
+/**
+ * What a choreographer sees each frame. The coordinator owns one and rewrites its fields
+ * every frame; a choreographer reads them during `update` and keeps no reference.
+ */
+export interface FrameContext {
+  /** Step length in seconds. */
+  dt: number;
+  /** Simulated time in seconds. */
+  time: number;
+  /** Integer frame counter. */
+  frame: number;
+  root: RootState;
+  rng: RandomSource;
+  readonly bus: BroadcastSink;
+  /** Current (smoothed) values of the pose graph's parameters, by index (see BindContext.paramIndex). */
+  readonly params: Float64Array;
+}
+
+/** What a choreographer is given once, when its graph is bound to a skeleton. */
+export interface BindContext {
+  readonly skeleton: SkeletonDef;
+  readonly clips: ClipLibrary;
+  /** Its joints (the shadow's mask) on this skeleton. */
+  readonly mask: Uint8Array;
+  /** Its node id in the pose graph. */
+  readonly id: string;
+  /** The index of a pose graph parameter in FrameContext.params, or -1. Bind-time only. */
+  paramIndex(name: string): number;
+}
+
+/** A running choreographer instance. */
+export interface Choreographer {
+  /** Plain-data state; a snapshot copies it, a restore writes it back. */
+  readonly state: object;
+  /**
+   * Writes the shadow's joints for this frame. For a transformer `shadow` already holds the
+   * input pose. Must not allocate.
+   */
+  update(frame: FrameContext, shadow: Pose): void;
+  /** A command sent to this choreographer by id. */
+  receive(message: Message): void;
+  /** A broadcast from the bus (optional). */
+  onBroadcast?(message: Message): void;
+  /** Its status for the Actor layer, e.g. "playing" / "done" (optional). */
+  status?(): string;
+}
+
+/** A registered choreographer type: how to make instances of it. */
+export interface ChoreographerType<P = unknown> {
+  readonly type: string;
+  readonly kind: ChoreographerKind;
+  /** Validates the node's params (defaults filled in). */
+  readonly paramsSchema: z.ZodType<P>;
+  /** Its default joints on a skeleton, as a mask, when the node does not list joints. */
+  defaultJoints(skeleton: SkeletonDef): Uint8Array;
+  create(params: P, bind: BindContext): Choreographer;
+  /** One line for the editor's palette. */
+  readonly description?: string;
+}
+
+/** A set of choreographer types, passed in (never a module singleton). */
+export interface ChoreographerRegistry {
+  get(type: string): ChoreographerType | undefined;
+  types(): string[];
+}
+
+/** Any choreographer type, whatever its params (the registry checks params with its schema). */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+export type AnyChoreographerType = ChoreographerType<any>;
+
+/** Builds a registry from types; a duplicate type name is a programmer error. */
+export function createChoreographerRegistry(types: readonly AnyChoreographerType[]): ChoreographerRegistry {
+  const map = new Map<string, ChoreographerType>();
+  for (const t of types) {
+    if (map.has(t.type)) throw new Error(`[coordinator] duplicate choreographer type "${t.type}"`);
+    map.set(t.type, t as ChoreographerType);
+  }
+  return { get: (type) => map.get(type), types: () => [...map.keys()] };
+}

@@ -1,0 +1,2 @@
+/** The diagnostic catalogue and the Diagnostic type shared by every layer. */
+export * from './catalogue.ts';

@@ -1,0 +1,238 @@
+/**
+ * A pose arena in WebAssembly memory, and the SIMD kernel for the linear pass of the blend
+ * (blend.wat). The kernel can only read poses that live in its memory, so poses that go
+ * through it are allocated here; they are ordinary {@link Pose} objects (typed-array views),
+ * usable by every JS function that takes a Pose.
+ *
+ * Memory layout (one WebAssembly.Memory, imported by the module):
+ *   [0, 4096)                   per-call input table: 256 slots of 16 bytes
+ *                               (i32 r byte offset, i32 t byte offset, f64 weight)
+ *   [4096, 4096 + capacity)     bump-allocated, never freed: poses and bound layouts
+ *   per pose, 16-byte aligned:  r f32[4n] | t f32[3n + 1] | channels f32[c] | has u8[n] |
+ *                               hasChannel u8[c], padded to 16 bytes
+ * The memory's initial size equals its maximum and it never grows: growing a memory
+ * detaches its ArrayBuffer, which would empty every Float32Array view held by the poses.
+ * The extra float after t lets the kernel load a joint's translation as one v128 at the last
+ * joint without reading past the pose (the fourth lane is never used).
+ */
+import type { SkeletonDef } from '../../skeleton/index.ts';
+import type { BlendLayout } from '../blend.ts';
+import { createPose, type Pose } from '../pose.ts';
+import { blendWasmBytes } from './blend-wasm-bytes.ts';
+
+/** Bytes of the per-call input table at address 0. */
+const TABLE_BYTES = 4096;
+/** Most inputs a blend may have here: owner indices are stored as bytes. */
+export const WASM_BLEND_MAX_INPUTS = 256;
+const PAGE_BYTES = 65536;
+/** Largest memory wasm32 engines reliably give: 2 GiB. */
+const MAX_MEMORY_BYTES = 2 ** 31;
+
+/** `(module (func (result v128) (i32x4.splat (i32.const 0))))`: valid only with SIMD. */
+const SIMD_PROBE = new Uint8Array([
+  0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 8, 1, 6, 0, 65, 0, 253, 17, 11,
+]);
+
+/** True when this engine validates WebAssembly SIMD (fixed-width, 128-bit). */
+export function isWasmSimdSupported(): boolean {
+  return typeof WebAssembly === 'object' && WebAssembly.validate(SIMD_PROBE);
+}
+
+/** Options for {@link createWasmPoseArena}. */
+export interface WasmPoseArenaOptions {
+  /**
+   * Bytes for poses and bound layouts, fixed for the arena's life. A 32-joint pose with no
+   * channels takes 928 bytes; a layout 16 + 32 * (12 + owners rounded up to 4) at most.
+   */
+  capacityBytes: number;
+}
+
+/** A blend layout copied into an arena's memory by {@link WasmPoseArena.bindLayout}. */
+export interface WasmBlendLayout {
+  /** The layout it was bound from. */
+  readonly layout: BlendLayout;
+  /** Where the encoded layout starts in the arena's memory (see blend.wat). */
+  readonly byteOffset: number;
+  readonly byteLength: number;
+  readonly nJoints: number;
+  readonly nInputs: number;
+  /** Identifies the arena that bound it. */
+  readonly arenaKey: object;
+}
+
+/** Poses in WebAssembly memory and the SIMD linear blend over them. Call `dispose()` when done. */
+export interface WasmPoseArena {
+  /** The arena's memory (fixed size; never grows). */
+  readonly memory: WebAssembly.Memory;
+  /** Bytes available for poses and layouts, as asked for. */
+  readonly capacityBytes: number;
+  /** Bytes taken so far by poses and layouts, alignment included. */
+  readonly usedBytes: number;
+  readonly isDisposed: boolean;
+  /**
+   * A pose of `skeleton` at rest, `has` all zero, stored in this arena. Bind-time. Throws
+   * `[pose] wasm arena full` when it does not fit.
+   */
+  allocPose(skeleton: SkeletonDef, nChannels?: number): Pose;
+  /**
+   * Copies `layout`'s contributions into this arena once: per union joint, its non-additive
+   * owners in input order (the first is the layout's first owner). Bind-time. Throws
+   * `[pose] wasm arena full` when it does not fit.
+   */
+  bindLayout(layout: BlendLayout): WasmBlendLayout;
+  /**
+   * The linear pass of `blendPoses` over the union joints of `wl`: writes `out.t` and
+   * `out.r` exactly as blendPoses' linear average (before its accurate mode, channels and
+   * additive inputs; see `blendPostLinear`). `out` and every non-additive input must be poses
+   * of this arena with the layout's joint count; `out` must not be an input. Allocates: no.
+   */
+  blendLinear(
+    out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, refValid: boolean,
+  ): void;
+  /** Drops the arena; its poses must not be used with it afterwards. Safe to call twice. */
+  dispose(): void;
+}
+
+interface KernelExports {
+  blendLinear(outR: number, outT: number, layout: number, refValid: number): void;
+}
+
+/**
+ * Creates an arena of `capacityBytes`, compiling the kernel synchronously (the module is
+ * under 4 KB, so this is allowed on a browser's main thread too). Throws when the engine has
+ * no WebAssembly SIMD: check {@link isWasmSimdSupported} first and fall back to blendPoses.
+ * Bind-time: allocates.
+ */
+export function createWasmPoseArena(options: WasmPoseArenaOptions): WasmPoseArena {
+  const cap = options.capacityBytes;
+  if (!Number.isInteger(cap) || cap <= 0 || cap > MAX_MEMORY_BYTES - TABLE_BYTES) {
+    throw new Error(`[pose] wasm arena capacityBytes must be an integer in [1, ${MAX_MEMORY_BYTES - TABLE_BYTES}]`);
+  }
+  if (!isWasmSimdSupported()) throw new Error('[pose] this engine has no WebAssembly SIMD; use blendPoses');
+  if (new Uint8Array(new Uint16Array([1]).buffer)[0] !== 1) {
+    throw new Error('[pose] the wasm arena needs a little-endian host');
+  }
+  return new Arena(cap);
+}
+
+class Arena implements WasmPoseArena {
+  readonly memory: WebAssembly.Memory;
+  readonly capacityBytes: number;
+  isDisposed = false;
+  private top = TABLE_BYTES;
+  private readonly limit: number;
+  private readonly buffer: ArrayBuffer;
+  private readonly i32: Int32Array;
+  private readonly f64: Float64Array;
+  private readonly kernel: KernelExports;
+  private readonly key: object = {};
+
+  constructor(capacityBytes: number) {
+    this.capacityBytes = capacityBytes;
+    this.limit = TABLE_BYTES + capacityBytes;
+    const pages = Math.ceil(this.limit / PAGE_BYTES);
+    this.memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
+    const module = new WebAssembly.Module(blendWasmBytes() as Uint8Array<ArrayBuffer>);
+    const instance = new WebAssembly.Instance(module, { env: { memory: this.memory } });
+    this.kernel = instance.exports as unknown as KernelExports;
+    this.buffer = this.memory.buffer;
+    this.i32 = new Int32Array(this.buffer, 0, TABLE_BYTES >> 2);
+    this.f64 = new Float64Array(this.buffer, 0, TABLE_BYTES >> 3);
+  }
+
+  get usedBytes(): number {
+    return this.top - TABLE_BYTES;
+  }
+
+  allocPose(skeleton: SkeletonDef, nChannels = 0): Pose {
+    this.checkLive();
+    const n = skeleton.parents.length, c = nChannels;
+    if (!Number.isInteger(c) || c < 0) throw new Error('[pose] nChannels must be a non-negative integer');
+    const rOff = this.alloc(16 * n + 4 * (3 * n + 1) + 4 * c + n + c);
+    const tOff = rOff + 16 * n;
+    const cOff = tOff + 4 * (3 * n + 1);
+    const hOff = cOff + 4 * c;
+    const b = this.buffer;
+    return createPose(skeleton, c, {
+      r: new Float32Array(b, rOff, 4 * n),
+      t: new Float32Array(b, tOff, 3 * n),
+      channels: new Float32Array(b, cOff, c),
+      has: new Uint8Array(b, hOff, n),
+      hasChannel: new Uint8Array(b, hOff + n, c),
+    });
+  }
+
+  bindLayout(layout: BlendLayout): WasmBlendLayout {
+    this.checkLive();
+    const nIn = layout.nInputs, nJ = layout.nJoints, union = layout.union;
+    if (nIn > WASM_BLEND_MAX_INPUTS) throw new Error(`[pose] a wasm blend takes at most ${WASM_BLEND_MAX_INPUTS} inputs`);
+    const owners: number[][] = [];
+    for (let j = 0; j < nJ; j++) owners.push([]);
+    for (let i = 0; i < nIn; i++) {
+      if (layout.additive[i] === 1) continue;
+      const list = layout.lists[i];
+      for (let k = 0; k < list.length; k++) owners[list[k]].push(i);
+    }
+    let size = 16;
+    for (let k = 0; k < union.length; k++) size += 12 + ((owners[union[k]].length + 3) & ~3);
+    const base = this.alloc(size);
+    const view = new DataView(this.buffer, base, size);
+    view.setInt32(0, union.length, true);
+    let p = 16;
+    for (let k = 0; k < union.length; k++) {
+      const j = union[k], own = owners[j];
+      if (own.length === 0 || own[0] !== layout.firstOwner[j]) throw new Error('[pose] blend layout is inconsistent');
+      view.setInt32(p, 12 * j, true);
+      view.setInt32(p + 4, 16 * j, true);
+      view.setInt32(p + 8, own.length, true);
+      for (let m = 0; m < own.length; m++) view.setUint8(p + 12 + m, own[m]);
+      p += 12 + ((own.length + 3) & ~3);
+    }
+    return { layout, byteOffset: base, byteLength: size, nJoints: nJ, nInputs: nIn, arenaKey: this.key };
+  }
+
+  blendLinear(
+    out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, refValid: boolean,
+  ): void {
+    if (this.isDisposed) throw new Error('[pose] wasm arena is disposed');
+    if (wl.arenaKey !== this.key) throw new Error('[pose] blend layout was bound by another arena');
+    const b = this.buffer, nJ = wl.nJoints, additive = wl.layout.additive;
+    if (out.r.buffer !== b || out.t.buffer !== b || out.nJoints !== nJ) {
+      throw new Error('[pose] blend output is not a pose of this arena with the layout\'s joints');
+    }
+    const i32 = this.i32, f64 = this.f64;
+    for (let i = 0; i < wl.nInputs; i++) {
+      if (additive[i] === 1) continue;
+      const p = inputs[i];
+      if (p.r.buffer !== b || p.t.buffer !== b || p.nJoints !== nJ) {
+        throw new Error(`[pose] blend input ${i} is not a pose of this arena with the layout's joints`);
+      }
+      const w = weights[i];
+      i32[4 * i] = p.r.byteOffset;
+      i32[4 * i + 1] = p.t.byteOffset;
+      f64[2 * i + 1] = w > 0 && w !== Infinity ? w : 0;
+    }
+    this.kernel.blendLinear(out.r.byteOffset, out.t.byteOffset, wl.byteOffset, refValid ? 1 : 0);
+  }
+
+  dispose(): void {
+    this.isDisposed = true;
+  }
+
+  private checkLive(): void {
+    if (this.isDisposed) throw new Error('[pose] wasm arena is disposed');
+  }
+
+  /** Reserves `bytes` (rounded up to 16) and returns their 16-byte aligned offset. */
+  private alloc(bytes: number): number {
+    const size = (bytes + 15) & ~15;
+    if (this.top + size > this.limit) {
+      throw new Error(
+        `[pose] wasm arena full: ${size} bytes asked, ${this.limit - this.top} of ${this.capacityBytes} left`,
+      );
+    }
+    const at = this.top;
+    this.top += size;
+    return at;
+  }
+}

@@ -1,0 +1,3 @@
+/** The scene document: schema and validation. */
+export * from './scene-schema.ts';
+export * from './validate-scene.ts';

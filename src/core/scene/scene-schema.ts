@@ -1,0 +1,59 @@
+/**
+ * The scene document (DESIGN.md section 9), minimal version 1: a seed, character types (a
+ * skeleton and a pose graph) and characters placed in the world. Later versions extend it
+ * (environment, trees, events, triggers, camera) through migrations; this schema is the one
+ * source of its types. Unknown fields are errors, not silently dropped.
+ */
+import { PoseGraphSchema } from '../posegraph/index.ts';
+import { z } from '../zod.ts';
+
+/** Current schema version of the scene document. */
+export const SCENE_SCHEMA_VERSION = 1;
+
+const Id = z.string().min(1).max(128);
+const Vec3 = z.tuple([z.number().finite(), z.number().finite(), z.number().finite()]);
+
+/** Where a character type's skeleton comes from (built-in only until the asset pipeline). */
+export const SkeletonSourceSchema = z.strictObject({
+  builtin: z.literal('referenceHumanoid'),
+  /** Standing height in metres. */
+  height: z.number().finite().min(0.3).max(3).optional(),
+});
+
+/** A character type: skeleton plus pose graph; one type drives many characters. */
+export const CharacterTypeSchema = z.strictObject({
+  id: Id,
+  skeleton: SkeletonSourceSchema,
+  posegraph: PoseGraphSchema,
+});
+
+/** A placed character. */
+export const CharacterSchema = z.strictObject({
+  id: Id,
+  type: Id,
+  /** World position of the root in metres. */
+  position: Vec3.default([0, 0, 0]),
+  /** Heading in radians about +Y; 0 faces +Z. */
+  heading: z.number().finite().default(0),
+  /** Initial pose graph parameter values (set at once, no smoothing). */
+  params: z.record(z.string().max(128), z.number().finite()).optional(),
+});
+
+/** The scene document. */
+export const SceneSchema = z.strictObject({
+  kind: z.literal('adapt-scene'),
+  schemaVersion: z.literal(SCENE_SCHEMA_VERSION),
+  /** The seed every random stream derives from (uint32). */
+  seed: z.number().int().min(0).max(0xffffffff),
+  characterTypes: z.array(CharacterTypeSchema).max(256),
+  characters: z.array(CharacterSchema).max(10000),
+});
+
+/** A scene document. */
+export type SceneDef = z.infer<typeof SceneSchema>;
+/** The scene as authored (defaults not yet filled in). */
+export type SceneInput = z.input<typeof SceneSchema>;
+/** A character type definition. */
+export type CharacterTypeDef = z.infer<typeof CharacterTypeSchema>;
+/** A placed character definition. */
+export type CharacterDef = z.infer<typeof CharacterSchema>;

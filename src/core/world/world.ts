@@ -1,0 +1,166 @@
+/**
+ * The minimal world every page and test stands on (DESIGN.md section 8): characters, each
+ * with a coordinator, a root placement and its own random stream, stepped at a fixed rate
+ * of simulated time from the scene's seed. Later layers (navigation, behavior, workers)
+ * extend this world rather than build another.
+ */
+import type { ClipLibrary } from '../clip/index.ts';
+import { createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState } from '../coordinator/index.ts';
+import { compilePoseGraph } from '../posegraph/index.ts';
+import type { Pose } from '../pose/index.ts';
+import { skeletonForType, validateScene, type SceneDef } from '../scene/index.ts';
+import { computeWorldTransforms, type SkeletonDef } from '../skeleton/index.ts';
+import { createPoseHasher } from './pose-hash.ts';
+import { rngForStream, type Rng } from './rng.ts';
+
+/** What a world needs besides its scene: the node registry and the clip library. */
+export interface WorldEnv {
+  readonly registry: PoseNodeRegistry;
+  readonly clips: ClipLibrary;
+  /** Pose and navigation rate in Hz; default 60. */
+  readonly rate?: number;
+}
+
+/** One character in the world. */
+export interface WorldCharacter {
+  readonly id: string;
+  readonly typeId: string;
+  readonly skeleton: SkeletonDef;
+  readonly coordinator: Coordinator;
+  readonly root: RootState;
+  readonly rng: Rng;
+  /** The final local pose (the coordinator's). */
+  readonly pose: Pose;
+  /** Model-space translations of the final pose, 3 per joint, refreshed every step. */
+  readonly worldT: Float32Array;
+  /** Model-space rotations of the final pose, 4 per joint, refreshed every step. */
+  readonly worldR: Float32Array;
+}
+
+/** A plain-data snapshot of the whole world. */
+export interface WorldSnapshot {
+  readonly frame: number;
+  readonly characters: readonly {
+    readonly rng: Uint32Array;
+    readonly position: Float64Array;
+    readonly velocity: Float64Array;
+    readonly heading: number;
+    readonly angularVelocity: number;
+    readonly coordinator: CoordinatorSnapshot;
+  }[];
+}
+
+/** The world. */
+export interface World {
+  /** Steps of 1 / rate seconds taken so far. */
+  readonly frame: number;
+  /** Simulated seconds: frame / rate, exactly. */
+  readonly time: number;
+  readonly rate: number;
+  /** Characters in id order. */
+  readonly characters: readonly WorldCharacter[];
+  character(id: string): WorldCharacter | undefined;
+  /** Runs n fixed steps (default 1). */
+  step(nFrames?: number): void;
+  /** The pose hash of DESIGN.md section 8 over every character (see pose-hash.ts). */
+  poseHash(): number;
+  snapshot(): WorldSnapshot;
+  restore(snapshot: WorldSnapshot): void;
+}
+
+/**
+ * Builds a world from a scene. The scene is validated first; an invalid scene is a
+ * programmer error here (validate with validateScene and show its diagnostics before).
+ */
+export function createWorld(sceneInput: unknown, env: WorldEnv): World {
+  const validation = validateScene(sceneInput, env.registry);
+  if (!validation.ok) {
+    const first = validation.diagnostics[0];
+    throw new Error(`[world] invalid scene: ${first.code} at ${first.path.join('.')}: ${first.message}`);
+  }
+  const scene: SceneDef = validation.scene;
+  const rate = env.rate ?? 60;
+  const dt = 1 / rate;
+  const types = new Map(scene.characterTypes.map((t) => {
+    const skeleton = skeletonForType(t);
+    return [t.id, { skeleton, plan: compilePoseGraph(t.posegraph, env.registry, skeleton) }] as const;
+  }));
+  const characters: WorldCharacter[] = [...scene.characters]
+    .sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0))
+    .map((c) => {
+      const type = types.get(c.type);
+      if (!type) throw new Error(`[world] unknown character type "${c.type}"`);
+      const coordinator = createCoordinator(type.plan, { registry: env.registry, skeleton: type.skeleton, clips: env.clips });
+      for (const [name, value] of Object.entries(c.params ?? {})) coordinator.setParamNow(name, value);
+      const n = type.skeleton.parents.length;
+      return {
+        id: c.id, typeId: c.type, skeleton: type.skeleton, coordinator,
+        root: { position: Float64Array.from(c.position), velocity: new Float64Array(3), heading: c.heading, angularVelocity: 0 },
+        rng: rngForStream(scene.seed, c.id),
+        pose: coordinator.finalPose,
+        worldT: new Float32Array(3 * n),
+        worldR: new Float32Array(4 * n),
+      };
+    });
+  const byId = new Map(characters.map((c) => [c.id, c]));
+  const hasher = createPoseHasher();
+  let frame = 0;
+
+  const refreshWorldTransforms = (): void => {
+    for (const c of characters) computeWorldTransforms(c.skeleton, c.pose.t, c.pose.r, c.worldT, c.worldR);
+  };
+  refreshWorldTransforms();
+
+  return {
+    get frame() { return frame; },
+    get time() { return frame / rate; },
+    rate,
+    characters,
+    character: (id) => byId.get(id),
+    step(nFrames = 1) {
+      for (let f = 0; f < nFrames; f++) {
+        const time = frame / rate;
+        for (let i = 0; i < characters.length; i++) {
+          const c = characters[i];
+          c.coordinator.update(dt, time, frame, c.root, c.rng);
+        }
+        frame++;
+      }
+      refreshWorldTransforms();
+    },
+    poseHash() {
+      hasher.reset();
+      for (let i = 0; i < characters.length; i++) {
+        const c = characters[i];
+        hasher.addString(c.id);
+        hasher.addFloat32Array(c.pose.t);
+        hasher.addFloat32Array(c.pose.r);
+        for (let k = 0; k < 3; k++) hasher.addFloat(c.root.position[k]);
+        hasher.addFloat(c.root.heading);
+      }
+      return hasher.value();
+    },
+    snapshot() {
+      return {
+        frame,
+        characters: characters.map((c) => ({
+          rng: c.rng.state(), position: c.root.position.slice(), velocity: c.root.velocity.slice(),
+          heading: c.root.heading, angularVelocity: c.root.angularVelocity, coordinator: c.coordinator.snapshot(),
+        })),
+      };
+    },
+    restore(s) {
+      frame = s.frame;
+      s.characters.forEach((cs, i) => {
+        const c = characters[i];
+        c.rng.setState(cs.rng);
+        c.root.position.set(cs.position);
+        c.root.velocity.set(cs.velocity);
+        c.root.heading = cs.heading;
+        c.root.angularVelocity = cs.angularVelocity;
+        c.coordinator.restore(cs.coordinator);
+      });
+      refreshWorldTransforms();
+    },
+  };
+}

@@ -1,0 +1,74 @@
+/**
+ * The page's test hook (DESIGN.md section 9): with `?test` in the URL the page runs no
+ * animation loop and exposes `window.__adapt`, so browser tests render fixed simulated times.
+ */
+
+/** `window.__adapt`: drives the page one fixed step at a time. */
+export interface AdaptTestHook {
+  /** Resolves once the world is attached and its first frame is drawn. */
+  readonly ready: Promise<void>;
+  /** Steps `n` fixed frames, renders once, and resolves after that frame is on screen. */
+  step(n: number): Promise<void>;
+  /** The world's pose hash (uint32; DESIGN.md section 8). */
+  hash(): number;
+  /** Simulated time in seconds. */
+  time(): number;
+  /** Frames stepped so far. */
+  frame(): number;
+  /** Sets a pose graph parameter the way the panel's slider does (the slider moves too). */
+  setParam(name: string, value: number): void;
+}
+
+declare global {
+  interface Window {
+    /** Present only when the page was opened with `?test`. */
+    __adapt?: AdaptTestHook;
+  }
+}
+
+/** What the hook drives; the demo page supplies it. */
+export interface TestHookTarget {
+  step(n: number): void;
+  draw(): void;
+  hash(): number;
+  time(): number;
+  frame(): number;
+  setParam(name: string, value: number): void;
+}
+
+/** True when the page URL asks for the test hook (`?test`). */
+export function isTestMode(search: string): boolean {
+  return new URLSearchParams(search).has('test');
+}
+
+/** Resolves after the browser has presented the next frame (two animation frames). */
+export function nextPaint(): Promise<void> {
+  return new Promise((resolve) => {
+    requestAnimationFrame(() => requestAnimationFrame(() => resolve()));
+  });
+}
+
+/**
+ * Installs `window.__adapt` over `target`. `ready` is the page's own readiness promise.
+ * Returns a function that removes the hook.
+ */
+export function installTestHook(target: TestHookTarget, ready: Promise<void>): () => void {
+  const hook: AdaptTestHook = {
+    ready,
+    async step(n: number): Promise<void> {
+      if (!Number.isInteger(n) || n < 0) throw new Error(`[demo] __adapt.step needs a whole number >= 0, got ${n}`);
+      await ready;
+      target.step(n);
+      target.draw();
+      await nextPaint();
+    },
+    hash: () => target.hash(),
+    time: () => target.time(),
+    frame: () => target.frame(),
+    setParam: (name: string, value: number) => target.setParam(name, value),
+  };
+  window.__adapt = hook;
+  return () => {
+    if (window.__adapt === hook) window.__adapt = undefined;
+  };
+}

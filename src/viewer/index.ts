@@ -1,0 +1,5 @@
+/** The three.js viewer: the scene and camera, and views of skeletons and characters. */
+export * from './viewer.ts';
+export * from './skeleton-view.ts';
+export * from './bone-radii.ts';
+export * from './fixed-stepper.ts';
