@@ -88,7 +88,7 @@ class ClipPlayer implements Choreographer {
       s.started = true;
       if (this.params.randomPhase && b.duration > 0) s.time = frame.rng.next() * b.duration;
     }
-    sampleClip(b, s.time, shadow);
+    sampleClip(b, s, shadow);
     if (!s.playing) return;
     const prev = s.time;
     let next = prev + frame.dt * s.speed;

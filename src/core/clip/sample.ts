@@ -36,12 +36,14 @@ export function bindClip(clip: ClipDef, skeleton: SkeletonDef): BoundClip {
 }
 
 /**
- * Samples `bound` at `time` seconds into `out` (only its joints), interpolating linearly
+ * Samples `bound` at `at.time` seconds into `out` (only its joints), interpolating linearly
  * between the two nearest samples (translations lerped, rotations nlerped along the shorter
- * arc). Looping clips wrap; others clamp. Allocates: no.
+ * arc). Looping clips wrap; others clamp. The time comes in an object (a player's state, a
+ * clock) so that no double is boxed across the call. Allocates: no.
  */
-export function sampleClip(bound: BoundClip, time: number, out: Pose): void {
+export function sampleClip(bound: BoundClip, at: { readonly time: number }, out: Pose): void {
   const clip = bound.clip;
+  const time = at.time;
   const nf = clip.nFrames;
   const nj = clip.joints.length;
   const targets = bound.targets;

@@ -32,6 +32,19 @@ export interface RootState {
   angularVelocity: number;
 }
 
+/**
+ * The world's step counter, read by every coordinator each frame. Passed as an object rather
+ * than as numbers so that no double is boxed across a call in the per-frame path.
+ */
+export interface StepClock {
+  /** Step length in seconds. */
+  dt: number;
+  /** Simulated time in seconds at the start of this step. */
+  time: number;
+  /** Integer frame counter. */
+  frame: number;
+}
+
 /** Publishes broadcasts; they reach every choreographer and listener at the next frame. */
 export interface BroadcastSink {
   broadcast(message: Message): void;

@@ -11,7 +11,7 @@ import { blendPoses, copyPose, createBlendScratch, createPose, smoothParams, typ
 import type { ClipLibrary } from '../clip/index.ts';
 import type { SkeletonDef } from '../skeleton/index.ts';
 import { computeShares, createShareState, type CompiledGraph, type ShareState } from '../posegraph/index.ts';
-import type { Choreographer, FrameContext, Message, RandomSource, RootState } from './choreographer.ts';
+import type { Choreographer, FrameContext, Message, RandomSource, RootState, StepClock } from './choreographer.ts';
 import type { PoseFilter, PoseNodeRegistry, PoseProbe } from './pose-node-types.ts';
 import { createMessageBus, type MessageBus } from './message-bus.ts';
 import { copyPlainState } from './plain-state.ts';
@@ -44,7 +44,7 @@ export interface Coordinator {
   /** The final pose, rewritten by every {@link Coordinator.update}. */
   readonly finalPose: Pose;
   /** Runs one frame and returns {@link Coordinator.finalPose}. Allocates: no. */
-  update(dt: number, time: number, frame: number, root: RootState, rng: RandomSource): Pose;
+  update(step: StepClock, root: RootState, rng: RandomSource): Pose;
   paramNames(): readonly string[];
   /** Sets a parameter's target; false for an unknown name. The value follows at its rate. */
   setParam(name: string, target: number): boolean;
@@ -138,10 +138,10 @@ export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptio
     }
   }
 
-  function update(dt: number, time: number, frame: number, root: RootState, rng: RandomSource): Pose {
-    ctx.dt = dt; ctx.time = time; ctx.frame = frame; ctx.root = root; ctx.rng = rng;
+  function update(step: StepClock, root: RootState, rng: RandomSource): Pose {
+    ctx.dt = step.dt; ctx.time = step.time; ctx.frame = step.frame; ctx.root = root; ctx.rng = rng;
     deliver();
-    smoothParams(current, target, plan.params.rates, plan.params.lo, plan.params.hi, nParams, dt);
+    smoothParams(current, target, plan.params.rates, plan.params.lo, plan.params.hi, nParams, step);
     let changed = false;
     for (let i = 0; i < nParams; i++) if (current[i] !== previous[i]) { changed = true; previous[i] = current[i]; }
     if (changed) {

@@ -2,6 +2,9 @@
  * A coordinator's message bus: direct messages (to one choreographer) and broadcasts (to all,
  * and to outside listeners), double-buffered so that what is sent during frame f is
  * delivered at the start of frame f + 1, in the order it was sent.
+ *
+ * Queues are arrays with a separate count that never shrink, so steady-state traffic does
+ * not allocate (setting `length = 0` would free their backing stores every frame).
  */
 import type { Message } from './choreographer.ts';
 
@@ -26,49 +29,69 @@ export interface MessageBus {
   restore(s: { pending: readonly { to: number; message: Message }[]; broadcasts: readonly Message[] }): void;
 }
 
+/** A growable queue with a count; slots are reused, never freed. */
+interface Queue<T> {
+  items: T[];
+  count: number;
+}
+
+function push<T>(q: Queue<T>, item: T): void {
+  if (q.count < q.items.length) q.items[q.count] = item;
+  else q.items.push(item);
+  q.count++;
+}
+
 /** Creates an empty bus. */
 export function createMessageBus(): MessageBus {
-  let nextTargets: number[] = [], nextMessages: Message[] = [], nextBroadcasts: Message[] = [];
-  let curTargets: number[] = [], curMessages: Message[] = [], curBroadcasts: Message[] = [];
-  const listeners = new Set<(message: Message) => void>();
+  let nextTargets: Queue<number> = { items: [], count: 0 };
+  let nextMessages: Queue<Message> = { items: [], count: 0 };
+  let nextBroadcasts: Queue<Message> = { items: [], count: 0 };
+  let curTargets: Queue<number> = { items: [], count: 0 };
+  let curMessages: Queue<Message> = { items: [], count: 0 };
+  let curBroadcasts: Queue<Message> = { items: [], count: 0 };
+  let listeners: readonly ((message: Message) => void)[] = [];
   return {
     queue(target, message) {
-      nextTargets.push(target);
-      nextMessages.push(message);
+      push(nextTargets, target);
+      push(nextMessages, message);
     },
     broadcast(message) {
-      nextBroadcasts.push(message);
+      push(nextBroadcasts, message);
     },
     beginFrame() {
       const t = curTargets, m = curMessages, b = curBroadcasts;
       curTargets = nextTargets; curMessages = nextMessages; curBroadcasts = nextBroadcasts;
-      t.length = 0; m.length = 0; b.length = 0;
+      t.count = 0; m.count = 0; b.count = 0;
       nextTargets = t; nextMessages = m; nextBroadcasts = b;
     },
-    nPending: () => curTargets.length,
-    pendingTarget: (i) => curTargets[i],
-    pendingMessage: (i) => curMessages[i],
-    nDelivering: () => curBroadcasts.length,
-    delivering: (i) => curBroadcasts[i],
+    nPending: () => curTargets.count,
+    pendingTarget: (i) => curTargets.items[i],
+    pendingMessage: (i) => curMessages.items[i],
+    nDelivering: () => curBroadcasts.count,
+    delivering: (i) => curBroadcasts.items[i],
     notify(message) {
-      for (const l of listeners) l(message);
+      const ls = listeners;
+      for (let i = 0; i < ls.length; i++) ls[i](message);
     },
     subscribe(listener) {
-      listeners.add(listener);
+      listeners = [...listeners, listener];
       return () => {
-        listeners.delete(listener);
+        listeners = listeners.filter((l) => l !== listener);
       };
     },
     snapshot() {
       return {
-        pending: nextTargets.map((to, i) => ({ to, message: structuredClone(nextMessages[i]) })),
-        broadcasts: nextBroadcasts.map((m) => structuredClone(m)),
+        pending: nextTargets.items.slice(0, nextTargets.count).map((to, i) => ({ to, message: structuredClone(nextMessages.items[i]) })),
+        broadcasts: nextBroadcasts.items.slice(0, nextBroadcasts.count).map((m) => structuredClone(m)),
       };
     },
     restore(s) {
-      nextTargets.length = 0; nextMessages.length = 0; nextBroadcasts.length = 0;
-      for (const p of s.pending) { nextTargets.push(p.to); nextMessages.push(structuredClone(p.message)); }
-      for (const m of s.broadcasts) nextBroadcasts.push(structuredClone(m));
+      nextTargets.count = 0; nextMessages.count = 0; nextBroadcasts.count = 0;
+      for (const p of s.pending) {
+        push(nextTargets, p.to);
+        push(nextMessages, structuredClone(p.message));
+      }
+      for (const m of s.broadcasts) push(nextBroadcasts, structuredClone(m));
     },
   };
 }

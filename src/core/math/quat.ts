@@ -140,13 +140,15 @@ export function qAngleBetween(a: Num, ao: number, b: Num, bo: number): number {
 }
 
 /**
- * Swing-twist split of q about the unit axis (ax, ay, az): q = swing * twist, where twist
- * rotates about the axis and swing about an axis perpendicular to it. Writes both.
+ * Swing-twist split of q about the unit axis at `axis[ao..ao+2]`: q = swing * twist, where
+ * twist rotates about the axis and swing about an axis perpendicular to it. Writes both.
+ * (The axis comes in an array so that no double is boxed across the call.)
  */
 export function qSwingTwist(
   swingOut: Num, so: number, twistOut: Num, to: number,
-  q: Num, qo: number, ax: number, ay: number, az: number,
+  q: Num, qo: number, axis: Num, ao: number,
 ): void {
+  const ax = axis[ao], ay = axis[ao + 1], az = axis[ao + 2];
   const qx = q[qo], qy = q[qo + 1], qz = q[qo + 2], qw = q[qo + 3];
   const p = qx * ax + qy * ay + qz * az;
   const tx = ax * p, ty = ay * p, tz = az * p;

@@ -10,12 +10,14 @@ export const DEFAULT_PARAM_RATE = 2;
 
 /**
  * Moves `current[i]` toward `target[i]` by at most `rate[i] * dt` for i < n, then clamps to
- * [lo[i], hi[i]]. Writes `current`. Allocates: no.
+ * [lo[i], hi[i]]. The step length comes in an object (`step.dt`, seconds) so that no double
+ * is boxed across the call. Writes `current`. Allocates: no.
  */
 export function smoothParams(
   current: Float64Array, target: Float64Array, rate: Float64Array,
-  lo: Float64Array, hi: Float64Array, n: number, dt: number,
+  lo: Float64Array, hi: Float64Array, n: number, step: { readonly dt: number },
 ): void {
+  const dt = step.dt;
   for (let i = 0; i < n; i++) {
     const step = rate[i] * dt;
     let c = current[i];

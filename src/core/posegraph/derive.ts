@@ -6,6 +6,7 @@
  * come first and specific ones last, so the specific ones have the last word in a chain of
  * two-input blends. The result is a suggestion that the author edits in the editor.
  */
+import { DEFAULT_EPSILON } from '../pose/index.ts';
 import { maskCoverage, maskDepth, type SkeletonDef } from '../skeleton/index.ts';
 import type { ChoreographerKind } from '../coordinator/choreographer.ts';
 import {
@@ -13,12 +14,12 @@ import {
 } from './schema.ts';
 
 /**
- * Default of every derived weight parameter: the blend epsilon e = 0.001 of DESIGN.md
- * section 3. A derived graph thus starts showing the broadest choreographer alone, with
+ * Default of every derived weight parameter: the blend epsilon e (`DEFAULT_EPSILON`, 0.001)
+ * of DESIGN.md section 3. A derived graph thus starts showing the broadest choreographer alone, with
  * every later one blended in at e (and, being below the level-of-detail threshold, bypassed)
  * until the author or a behavior raises its weight toward 1 - e.
  */
-export const DERIVED_WEIGHT_DEFAULT = 0.001;
+export const DERIVED_WEIGHT_DEFAULT = DEFAULT_EPSILON;
 
 /** One choreographer to analyse: its id and the joints it affects on the skeleton. */
 export interface ChoreographerMaskEntry {

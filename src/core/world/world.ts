@@ -5,7 +5,7 @@
  * extend this world rather than build another.
  */
 import type { ClipLibrary } from '../clip/index.ts';
-import { createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState } from '../coordinator/index.ts';
+import { createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState, type StepClock } from '../coordinator/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
 import type { Pose } from '../pose/index.ts';
 import { skeletonForType, validateScene, type SceneDef } from '../scene/index.ts';
@@ -105,9 +105,13 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
   const byId = new Map(characters.map((c) => [c.id, c]));
   const hasher = createPoseHasher();
   let frame = 0;
+  const clock: StepClock = { dt, time: 0, frame: 0 };
 
   const refreshWorldTransforms = (): void => {
-    for (const c of characters) computeWorldTransforms(c.skeleton, c.pose.t, c.pose.r, c.worldT, c.worldR);
+    for (let i = 0; i < characters.length; i++) {
+      const c = characters[i];
+      computeWorldTransforms(c.skeleton, c.pose.t, c.pose.r, c.worldT, c.worldR);
+    }
   };
   refreshWorldTransforms();
 
@@ -119,10 +123,11 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     character: (id) => byId.get(id),
     step(nFrames = 1) {
       for (let f = 0; f < nFrames; f++) {
-        const time = frame / rate;
+        clock.time = frame / rate;
+        clock.frame = frame;
         for (let i = 0; i < characters.length; i++) {
           const c = characters[i];
-          c.coordinator.update(dt, time, frame, c.root, c.rng);
+          c.coordinator.update(clock, c.root, c.rng);
         }
         frame++;
       }

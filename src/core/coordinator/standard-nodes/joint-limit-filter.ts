@@ -61,9 +61,9 @@ class JointLimitFilter implements PoseFilter {
       const j4 = 4 * this.joints[k], t = 6 * k;
       // delta = restInv * local: the rotation away from rest, in the joint's rest frame.
       qMultiply(tmp, 0, this.restInv, 4 * k, r, j4);
-      qSwingTwist(tmp, 4, tmp, 8, tmp, 0, table[t], table[t + 1], table[t + 2]);
-      clampAngle(tmp, 4, table[t + 3]);
-      clampTwist(tmp, 8, table[t], table[t + 1], table[t + 2], table[t + 4], table[t + 5]);
+      qSwingTwist(tmp, 4, tmp, 8, tmp, 0, table, t);
+      clampAngle(tmp, 4, table, t + 3);
+      clampTwist(tmp, 8, table, t);
       qMultiply(tmp, 0, tmp, 4, tmp, 8); // swing * twist
       // local = rest * delta
       tmp[12] = -this.restInv[4 * k]; tmp[13] = -this.restInv[4 * k + 1]; tmp[14] = -this.restInv[4 * k + 2]; tmp[15] = this.restInv[4 * k + 3];
@@ -73,8 +73,12 @@ class JointLimitFilter implements PoseFilter {
   }
 }
 
-/** Scales the rotation at q[o] so its angle is at most maxAngle (radians). */
-function clampAngle(q: Float64Array, o: number, maxAngle: number): void {
+/**
+ * Scales the rotation at q[o] so its angle is at most table[m] radians. Bounds come in the
+ * table, not as arguments, so that no double is boxed across the call.
+ */
+function clampAngle(q: Float64Array, o: number, table: Float64Array, m: number): void {
+  const maxAngle = table[m];
   let x = q[o], y = q[o + 1], z = q[o + 2], w = q[o + 3];
   if (w < 0) { x = -x; y = -y; z = -z; w = -w; }
   const s = Math.sqrt(x * x + y * y + z * z);
@@ -84,8 +88,9 @@ function clampAngle(q: Float64Array, o: number, maxAngle: number): void {
   q[o] = x * k; q[o + 1] = y * k; q[o + 2] = z * k; q[o + 3] = Math.cos(maxAngle / 2);
 }
 
-/** Clamps a twist about the unit axis a to a signed angle in [lo, hi] (radians). */
-function clampTwist(q: Float64Array, o: number, ax: number, ay: number, az: number, lo: number, hi: number): void {
+/** Clamps a twist about the unit axis table[t..t+2] to a signed angle in [table[t+4], table[t+5]]. */
+function clampTwist(q: Float64Array, o: number, table: Float64Array, t: number): void {
+  const ax = table[t], ay = table[t + 1], az = table[t + 2], lo = table[t + 4], hi = table[t + 5];
   const p = q[o] * ax + q[o + 1] * ay + q[o + 2] * az;
   let angle = 2 * Math.atan2(p, q[o + 3]);
   if (angle > Math.PI) angle -= 2 * Math.PI;

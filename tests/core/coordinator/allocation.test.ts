@@ -1,0 +1,68 @@
+import { expect, test } from 'vitest';
+import { createDemoClips, createDemoPoseGraph, createStandardRegistry } from '../../../src/choreographers/index.ts';
+import { createWorld } from '../../../src/core/world/index.ts';
+import { sampleAllocations } from '../../helpers/allocation.ts';
+
+/** The demo graph with every standard filter and probe spliced in before the output. */
+function graphWithEveryNodeKind() {
+  const graph = createDemoPoseGraph();
+  graph.edges = graph.edges.filter((e) => e.to !== 'output');
+  graph.nodes.push(
+    { id: 'limits', type: 'filter', filter: 'jointLimit', params: { limits: [{ joint: 'head', maxSwingDeg: 30 }, { joint: 'rightLowerArm', maxSwingDeg: 120, minTwistDeg: -45, maxTwistDeg: 45 }] } },
+    { id: 'smooth', type: 'filter', filter: 'smooth', params: { halfLifeS: 0.05 } },
+    { id: 'reachProbe', type: 'probe', probe: 'distance', params: { from: 'rightUpperArm', to: 'rightHand', greaterThan: 0.5, message: 'armExtended' } },
+  );
+  graph.edges.push(
+    { from: 'blend2', to: 'limits' },
+    { from: 'limits', to: 'smooth' },
+    { from: 'smooth', to: 'reachProbe' },
+    { from: 'reachProbe', to: 'output' },
+  );
+  return graph;
+}
+
+test('running a compiled graph for 100,000 frames allocates nothing in the project code', async () => {
+  const scene = {
+    kind: 'adapt-scene', schemaVersion: 1, seed: 7,
+    characterTypes: [{ id: 't', skeleton: { builtin: 'referenceHumanoid' }, posegraph: graphWithEveryNodeKind() }],
+    characters: [{ id: 'a', type: 't' }, { id: 'b', type: 't', position: [1, 0, 0] }],
+  };
+  const world = createWorld(scene, { registry: createStandardRegistry(), clips: createDemoClips() });
+  const a = world.characters[0].coordinator;
+  // Warm up: bind-time caches (clips bind on first use) and the JIT's tiers. Interpreted and
+  // baseline code boxes every double it touches, so the measurement starts once the hot
+  // paths run optimized, with the same parameter changes as below.
+  a.setParam('aimYaw', -1); // parameters keep changing, so weights and shares are recomputed
+  for (let i = 0; i < 40; i++) {
+    a.setParam('wg', i % 2 === 0 ? 0.2 : 0.9);
+    world.step(1000);
+  }
+  const sites = await sampleAllocations(() => {
+    for (let i = 0; i < 100; i++) {
+      a.setParam('wg', i % 2 === 0 ? 0.2 : 0.9);
+      world.step(1000);
+    }
+  }, 128);
+  // The profiler samples one allocation per 128 bytes on average and scales each sample up,
+  // so a single 16-byte object (a boxed double) per frame would show as about 1.6 MB here.
+  // What may remain are the engine's one-off costs (feedback vectors, inline caches) and the
+  // 100 calls into setParam and step from this test: a few kilobytes. The bound is one byte
+  // per frame, far below any per-frame allocation.
+  const ours = sites.filter((s) => s.url.includes('/src/'));
+  const bytes = ours.reduce((sum, s) => sum + s.bytes, 0);
+  expect(bytes, JSON.stringify(ours, null, 1)).toBeLessThan(100_000);
+  expect(world.frame).toBe(140_000);
+  expect(Number.isFinite(world.poseHash())).toBe(true);
+}, 120_000);
+
+test('the allocation probe itself sees an allocation in project-like code', async () => {
+  const keep: number[][] = [];
+  const sites = await sampleAllocations(() => {
+    for (let i = 0; i < 20_000; i++) {
+      const pair = [i, i];
+      if (i % 5000 === 0) keep.push(pair);
+    }
+  }, 128);
+  expect(sites.some((s) => s.url.endsWith('allocation.test.ts'))).toBe(true);
+  expect(keep).toHaveLength(4);
+});
