@@ -5,17 +5,30 @@
  */
 import type { ClipDef } from '../core/clip/index.ts';
 import { qFromAxisAngle, qMultiply } from '../core/math/index.ts';
+import { createReferenceHumanoid, type HumanoidBoneName, type SkeletonDef } from '../core/skeleton/index.ts';
 
 const DEG = Math.PI / 180;
 
 /** Rotation of each channel at time t: axis-angle pairs composed left to right. */
 type ChannelFn = (t: number) => readonly (readonly [number, number, number, number])[];
 
-function buildClip(name: string, duration: number, fps: number, loop: boolean, channels: Record<string, ChannelFn>, hipsY?: (t: number) => readonly [number, number, number]): ClipDef {
+/**
+ * Samples the channel functions into a clip. With `hips`, the clip carries translations:
+ * the hips take hips(t), every other channel keeps its rest offset from `skeleton`.
+ */
+function buildClip(
+  name: string, duration: number, fps: number, loop: boolean, channels: Record<string, ChannelFn>,
+  hips?: { skeleton: SkeletonDef; at: (t: number) => readonly [number, number, number] },
+): ClipDef {
   const joints = Object.keys(channels);
   const nFrames = Math.round(duration * fps) + 1;
   const r = new Float32Array(nFrames * joints.length * 4);
-  const t = hipsY ? new Float32Array(nFrames * joints.length * 3) : undefined;
+  const t = hips ? new Float32Array(nFrames * joints.length * 3) : undefined;
+  const rest = hips ? joints.map((joint) => {
+    const j = hips.skeleton.humanoid[joint as HumanoidBoneName] ?? -1;
+    if (j < 0) throw new Error(`[demo] the skeleton has no joint "${joint}"`);
+    return Array.from(hips.skeleton.restT.subarray(3 * j, 3 * j + 3));
+  }) : [];
   const q = new Float64Array(8);
   for (let k = 0; k < nFrames; k++) {
     const time = k / fps;
@@ -26,7 +39,7 @@ function buildClip(name: string, duration: number, fps: number, loop: boolean, c
         qMultiply(q, 0, q, 0, q, 4);
       }
       r.set([q[0], q[1], q[2], q[3]], (k * joints.length + c) * 4);
-      if (t && hipsY) t.set(joint === 'hips' ? hipsY(time) : [0, 0, 0], (k * joints.length + c) * 3);
+      if (t && hips) t.set(joint === 'hips' ? hips.at(time) : rest[c], (k * joints.length + c) * 3);
     });
   }
   return { name, fps, nFrames, joints, r, t, loop };
@@ -49,7 +62,11 @@ export function createDemoIdleClip(height = 1.75): ClipDef {
     leftUpperLeg: (t) => [[0, 0, 1, -2 * DEG * Math.sin(w * t)]],
     rightUpperLeg: (t) => [[0, 0, 1, -2 * DEG * Math.sin(w * t)]],
   };
-  return buildClip('demo-idle', 4, 30, true, channels, (t) => [0.012 * s * Math.sin(w * t), hips - 0.004 * s * (1 - Math.cos(2 * w * t)), 0]);
+  const skeleton = createReferenceHumanoid({ height });
+  return buildClip('demo-idle', 4, 30, true, channels, {
+    skeleton,
+    at: (t) => [0.012 * s * Math.sin(w * t), hips - 0.004 * s * (1 - Math.cos(2 * w * t)), 0],
+  });
 }
 
 /** The demo wave: right arm raised, forearm waving at 1.5 Hz, left arm down (2 s loop, upper body). */

@@ -7,8 +7,12 @@
  * the start of frame f + 1, in the order they were made, so results never depend on who ran
  * first.
  */
-import { blendPoses, copyPose, createBlendScratch, createPose, smoothParams, type BlendScratch, type Pose } from '../pose/index.ts';
+import {
+  blendPoses, blendPosesWasm, copyPose, createBlendScratch, createPose, smoothParams,
+  type BlendScratch, type Pose, type WasmBlendLayout, type WasmPoseArena,
+} from '../pose/index.ts';
 import type { ClipLibrary } from '../clip/index.ts';
+
 import type { SkeletonDef } from '../skeleton/index.ts';
 import { computeShares, createShareState, type CompiledGraph, type ShareState } from '../posegraph/index.ts';
 import type { Choreographer, FrameContext, Message, RandomSource, RootState, StepClock } from './choreographer.ts';
@@ -21,8 +25,21 @@ export interface CoordinatorOptions {
   readonly registry: PoseNodeRegistry;
   readonly skeleton: SkeletonDef;
   readonly clips: ClipLibrary;
-  /** Allocates the pose slots (a pose arena); plain typed arrays when omitted. */
-  readonly allocPose?: (skeleton: SkeletonDef) => Pose;
+  /**
+   * A WebAssembly pose arena: when given, every pose slot lives in it and blends run the SIMD
+   * kernel (same results as the JS kernel, bit for bit). Plain typed arrays and the JS
+   * kernel when omitted.
+   */
+  readonly arena?: WasmPoseArena;
+}
+
+/** Bytes of arena a coordinator over `plan` needs (poses and bound blend layouts), rounded up. */
+export function coordinatorArenaBytes(plan: CompiledGraph): number {
+  const n = plan.nJoints;
+  const pose = 32 * n + 64;
+  let layouts = 0;
+  for (const b of plan.blends) layouts += 64 + n * (16 + 4 * (b.inputSlots.length + 3));
+  return (plan.nSlots + 1) * pose + layouts;
 }
 
 /** Plain-data snapshot of a coordinator: parameters, choreographer/filter/probe state, shadows. */
@@ -72,7 +89,8 @@ export interface Coordinator {
 /** Instantiates a coordinator over a compiled graph. Bind-time: allocates. */
 export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptions): Coordinator {
   const { registry, skeleton, clips } = options;
-  const alloc = options.allocPose ?? ((s: SkeletonDef) => createPose(s));
+  const arena = options.arena;
+  const alloc = arena ? (s: SkeletonDef) => arena.allocPose(s) : (s: SkeletonDef) => createPose(s);
   const slots: Pose[] = [];
   for (let s = 0; s < plan.nSlots; s++) {
     const pose = alloc(skeleton);
@@ -107,6 +125,7 @@ export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptio
   const shares: ShareState = createShareState(plan);
   const scratch: BlendScratch = createBlendScratch(plan.nJoints);
   const blendInputs: Pose[][] = plan.blends.map((b) => Array.from(b.inputSlots, (s) => slots[s]));
+  const wasmLayouts: (WasmBlendLayout | null)[] = plan.blends.map((b) => (arena ? arena.bindLayout(b.layout) : null));
   const blendWeights: Float64Array[] = plan.blends.map((b) => weights.subarray(b.weightBase, b.weightBase + b.inputSlots.length));
   const ctx: FrameContext = {
     dt: 0, time: 0, frame: 0, params: current,
@@ -138,6 +157,11 @@ export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptio
     }
   }
 
+  // Weights and shares follow the parameters; compute them once now, since a graph with
+  // constant weights (or no parameters at all) never sees a parameter change.
+  evaluateWeights();
+  computeShares(plan, weights, shares);
+
   function update(step: StepClock, root: RootState, rng: RandomSource): Pose {
     ctx.dt = step.dt; ctx.time = step.time; ctx.frame = step.frame; ctx.root = root; ctx.rng = rng;
     deliver();
@@ -166,7 +190,9 @@ export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptio
         }
         case 'blend': {
           const b = plan.blends[op.index];
-          blendPoses(slots[b.slot], blendInputs[op.index], blendWeights[op.index], b.layout, scratch, skeleton, refValid[op.index] === 1);
+          const wl = wasmLayouts[op.index];
+          if (arena && wl) blendPosesWasm(arena, wl, slots[b.slot], blendInputs[op.index], blendWeights[op.index], b.layout, scratch, skeleton, refValid[op.index] === 1);
+          else blendPoses(slots[b.slot], blendInputs[op.index], blendWeights[op.index], b.layout, scratch, skeleton, refValid[op.index] === 1);
           refValid[op.index] = 1;
           break;
         }

@@ -3,3 +3,4 @@ export * from './pose.ts';
 export * from './blend.ts';
 export * from './karcher.ts';
 export * from './smoothing.ts';
+export * from './wasm/index.ts';

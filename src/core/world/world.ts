@@ -5,9 +5,9 @@
  * extend this world rather than build another.
  */
 import type { ClipLibrary } from '../clip/index.ts';
-import { createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState, type StepClock } from '../coordinator/index.ts';
+import { coordinatorArenaBytes, createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState, type StepClock } from '../coordinator/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
-import type { Pose } from '../pose/index.ts';
+import { createWasmPoseArena, isWasmSimdSupported, type Pose } from '../pose/index.ts';
 import { skeletonForType, validateScene, type SceneDef } from '../scene/index.ts';
 import { computeWorldTransforms, type SkeletonDef } from '../skeleton/index.ts';
 import { createPoseHasher } from './pose-hash.ts';
@@ -19,6 +19,11 @@ export interface WorldEnv {
   readonly clips: ClipLibrary;
   /** Pose and navigation rate in Hz; default 60. */
   readonly rate?: number;
+  /**
+   * The blend kernel: 'wasm' (SIMD, poses in one WebAssembly arena per world) or 'js'. Both
+   * give the same poses bit for bit. Default: 'wasm' where the engine has WebAssembly SIMD.
+   */
+  readonly poseKernel?: 'wasm' | 'js';
 }
 
 /** One character in the world. */
@@ -66,6 +71,14 @@ export interface World {
   poseHash(): number;
   snapshot(): WorldSnapshot;
   restore(snapshot: WorldSnapshot): void;
+  /** Which blend kernel the coordinators run. */
+  readonly poseKernel: 'wasm' | 'js';
+  /** Frees the pose arena; the world must not be stepped afterwards. */
+  dispose(): void;
+}
+
+function unknownType(typeId: string): never {
+  throw new Error(`[world] unknown character type "${typeId}"`);
 }
 
 /**
@@ -85,12 +98,16 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     const skeleton = skeletonForType(t);
     return [t.id, { skeleton, plan: compilePoseGraph(t.posegraph, env.registry, skeleton) }] as const;
   }));
-  const characters: WorldCharacter[] = [...scene.characters]
-    .sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0))
+  const sorted = [...scene.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
+  const poseKernel = env.poseKernel ?? (isWasmSimdSupported() ? 'wasm' : 'js');
+  let arenaBytes = 65536;
+  for (const c of sorted) arenaBytes += coordinatorArenaBytes(types.get(c.type)?.plan ?? unknownType(c.type));
+  const arena = poseKernel === 'wasm' ? createWasmPoseArena({ capacityBytes: arenaBytes }) : undefined;
+  const characters: WorldCharacter[] = sorted
     .map((c) => {
       const type = types.get(c.type);
       if (!type) throw new Error(`[world] unknown character type "${c.type}"`);
-      const coordinator = createCoordinator(type.plan, { registry: env.registry, skeleton: type.skeleton, clips: env.clips });
+      const coordinator = createCoordinator(type.plan, { registry: env.registry, skeleton: type.skeleton, clips: env.clips, arena });
       for (const [name, value] of Object.entries(c.params ?? {})) coordinator.setParamNow(name, value);
       const n = type.skeleton.parents.length;
       return {
@@ -153,6 +170,10 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
           heading: c.root.heading, angularVelocity: c.root.angularVelocity, coordinator: c.coordinator.snapshot(),
         })),
       };
+    },
+    poseKernel,
+    dispose() {
+      arena?.dispose();
     },
     restore(s) {
       frame = s.frame;

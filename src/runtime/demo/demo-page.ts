@@ -3,7 +3,8 @@
  * every frame by its coordinator's pose graph, and a slider per pose graph parameter.
  * With `?test` it runs no loop and exposes `window.__adapt` instead (see test-hook.ts).
  */
-import { createReferenceHumanoid, type SkeletonDef } from '../../core/skeleton/index.ts';
+import { createDemoWorld } from '../../choreographers/index.ts';
+import type { SkeletonDef } from '../../core/skeleton/index.ts';
 import { createFixedStepper, createSkeletonView, createViewer, type SkeletonView, type Viewer } from '../../viewer/index.ts';
 import { createParamPanel, paramRangesFrom, type ParamBounds, type ParamPanel, type ParamSource } from './param-panel.ts';
 import { installTestHook, isTestMode } from './test-hook.ts';
@@ -94,18 +95,14 @@ function runLoop(state: PageState): void {
   requestAnimationFrame(tick);
 }
 
-/** Loads the world to show. Until the demo world exists, shows the reference humanoid at rest. */
-async function loadWorld(state: PageState): Promise<void> {
-  const view = createSkeletonView(createReferenceHumanoid());
-  state.view = view;
-  state.viewer.scene.add(view.object);
-  state.status.textContent = 'No world yet: reference humanoid at rest.';
-  createParamPanel(state.panelHost, { paramNames: () => [], getParam: () => 0, setParam: () => {} });
-  draw(state);
+/** The seed from `?seed=<n>` (an integer), else 1. */
+function seedFrom(search: string): number {
+  const seed = Number(new URLSearchParams(search).get('seed') ?? '1');
+  return Number.isInteger(seed) ? seed : 1;
 }
 
 /** Starts the page on `doc`: viewer, panel and either the animation loop or the test hook. */
-async function startPage(doc: Document): Promise<void> {
+function startPage(doc: Document): void {
   const canvas = doc.querySelector<HTMLCanvasElement>('#viewer');
   const panelHost = doc.querySelector<HTMLElement>('#params');
   const status = doc.querySelector<HTMLElement>('#status');
@@ -115,7 +112,8 @@ async function startPage(doc: Document): Promise<void> {
   page = state;
   const testing = isTestMode(doc.location.search);
   let resolveReady: () => void = () => {};
-  const ready = new Promise<void>((resolve) => { resolveReady = resolve; });
+  let rejectReady: (error: unknown) => void = () => {};
+  const ready = new Promise<void>((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
   if (testing) {
     installTestHook({
       step: (n) => state.world?.step(n),
@@ -129,14 +127,22 @@ async function startPage(doc: Document): Promise<void> {
       },
     }, ready);
   }
-  await loadWorld(state);
+  try {
+    attachWorld(createDemoWorld(seedFrom(doc.location.search)));
+  } catch (error: unknown) {
+    // Tests awaiting `__adapt.ready` fail at once rather than time out.
+    if (testing) rejectReady(error);
+    throw error;
+  }
   if (!testing) runLoop(state);
   resolveReady();
 }
 
-startPage(document).catch((error: unknown) => {
+try {
+  startPage(document);
+} catch (error: unknown) {
   const message = error instanceof Error ? error.message : String(error);
   const status = document.querySelector('#status');
   if (status) status.textContent = `Failed to start: ${message}`;
-  console.error(error);
-});
+  throw error;
+}

@@ -188,3 +188,33 @@ describe('coordinator messages, broadcasts and parameters', () => {
     expect(Array.from(rig.coordinator.finalPose.r)).toEqual(Array.from(after));
   });
 });
+
+describe('constant weights', () => {
+  test('a graph whose weights are constants, with no parameters at all, blends every input from the first frame', () => {
+    const skeleton = createReferenceHumanoid();
+    const log = createDoubleLog();
+    const registry = makeFigure3Registry(log);
+    const doc: PoseGraphDef = {
+      kind: 'posegraph', schemaVersion: 1, params: {},
+      nodes: [
+        { id: 'locomotion', type: 'choreographer', choreographer: 'locomotion' },
+        { id: 'sit', type: 'choreographer', choreographer: 'sit' },
+        { id: 'mix', type: 'blend' },
+        { id: 'output', type: 'output' },
+      ],
+      edges: [
+        { from: 'locomotion', to: 'mix', weight: 0.5 },
+        { from: 'sit', to: 'mix', weight: '0.5' },
+        { from: 'mix', to: 'output' },
+      ],
+    };
+    const v = validatePoseGraph(doc, registry, skeleton);
+    if (!v.ok) throw new Error(JSON.stringify(v.diagnostics));
+    const c = createCoordinator(compilePoseGraph(v.graph, registry, skeleton), { registry, skeleton, clips: createClipLibrary([]) });
+    c.update({ dt: DT, time: 0, frame: 0 }, makeRoot(), rng);
+    // locomotion turns 10 degrees about +Z and sit 20: the even blend turns 15
+    const half = (15 * Math.PI) / 360;
+    expect(quatAngleDeg(c.finalPose.r, 0, new Float64Array([0, 0, Math.sin(half), Math.cos(half)]), 0)).toBeLessThan(0.01);
+    expect(c.shareOf('sit')?.[0]).toBeCloseTo(0.5, 6);
+  });
+});

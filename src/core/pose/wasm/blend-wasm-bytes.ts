@@ -25,7 +25,7 @@ export const BLEND_WASM_BASE64 =
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
 
 /** Decodes base64 (padding optional) with atob when the platform has it, else by hand. */
-export function decodeBase64(b64: string): Uint8Array {
+export function decodeBase64(b64: string): Uint8Array<ArrayBuffer> {
   const atob = (globalThis as { atob?: (s: string) => string }).atob;
   if (typeof atob === 'function') {
     const bin = atob(b64);
@@ -51,6 +51,6 @@ export function decodeBase64(b64: string): Uint8Array {
 }
 
 /** A fresh copy of the module's bytes. Bind-time: allocates. */
-export function blendWasmBytes(): Uint8Array {
+export function blendWasmBytes(): Uint8Array<ArrayBuffer> {
   return decodeBase64(BLEND_WASM_BASE64);
 }

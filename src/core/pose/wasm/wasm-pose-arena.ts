@@ -42,7 +42,7 @@ export function isWasmSimdSupported(): boolean {
 export interface WasmPoseArenaOptions {
   /**
    * Bytes for poses and bound layouts, fixed for the arena's life. A 32-joint pose with no
-   * channels takes 928 bytes; a layout 16 + 32 * (12 + owners rounded up to 4) at most.
+   * channels takes 944 bytes; a layout 16 + 32 * (12 + owners rounded up to 4) at most.
    */
   capacityBytes: number;
 }
@@ -60,6 +60,20 @@ export interface WasmBlendLayout {
   readonly arenaKey: object;
 }
 
+/**
+ * A pose stored in a wasm arena: a {@link Pose} that also carries its byte offsets, because
+ * reading `byteOffset` and `buffer` of typed arrays costs about 10 ns each in V8 (Node 20),
+ * which per input per character would cost more than the kernel saves.
+ */
+export interface WasmPose extends Pose {
+  /** `r.byteOffset`: where the rotations start in the arena's memory. */
+  readonly rByteOffset: number;
+  /** `t.byteOffset`: where the translations start in the arena's memory. */
+  readonly tByteOffset: number;
+  /** Identifies the arena that allocated it. */
+  readonly arenaKey: object;
+}
+
 /** Poses in WebAssembly memory and the SIMD linear blend over them. Call `dispose()` when done. */
 export interface WasmPoseArena {
   /** The arena's memory (fixed size; never grows). */
@@ -73,7 +87,7 @@ export interface WasmPoseArena {
    * A pose of `skeleton` at rest, `has` all zero, stored in this arena. Bind-time. Throws
    * `[pose] wasm arena full` when it does not fit.
    */
-  allocPose(skeleton: SkeletonDef, nChannels?: number): Pose;
+  allocPose(skeleton: SkeletonDef, nChannels?: number): WasmPose;
   /**
    * Copies `layout`'s contributions into this arena once: per union joint, its non-additive
    * owners in input order (the first is the layout's first owner). Bind-time. Throws
@@ -84,7 +98,8 @@ export interface WasmPoseArena {
    * The linear pass of `blendPoses` over the union joints of `wl`: writes `out.t` and
    * `out.r` exactly as blendPoses' linear average (before its accurate mode, channels and
    * additive inputs; see `blendPostLinear`). `out` and every non-additive input must be poses
-   * of this arena with the layout's joint count; `out` must not be an input. Allocates: no.
+   * from this arena's `allocPose` with the layout's joint count (checked); `out` must not be
+   * an input. Allocates: no.
    */
   blendLinear(
     out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, refValid: boolean,
@@ -132,7 +147,7 @@ class Arena implements WasmPoseArena {
     this.limit = TABLE_BYTES + capacityBytes;
     const pages = Math.ceil(this.limit / PAGE_BYTES);
     this.memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
-    const module = new WebAssembly.Module(blendWasmBytes() as Uint8Array<ArrayBuffer>);
+    const module = new WebAssembly.Module(blendWasmBytes());
     const instance = new WebAssembly.Instance(module, { env: { memory: this.memory } });
     this.kernel = instance.exports as unknown as KernelExports;
     this.buffer = this.memory.buffer;
@@ -144,7 +159,7 @@ class Arena implements WasmPoseArena {
     return this.top - TABLE_BYTES;
   }
 
-  allocPose(skeleton: SkeletonDef, nChannels = 0): Pose {
+  allocPose(skeleton: SkeletonDef, nChannels = 0): WasmPose {
     this.checkLive();
     const n = skeleton.parents.length, c = nChannels;
     if (!Number.isInteger(c) || c < 0) throw new Error('[pose] nChannels must be a non-negative integer');
@@ -153,13 +168,17 @@ class Arena implements WasmPoseArena {
     const cOff = tOff + 4 * (3 * n + 1);
     const hOff = cOff + 4 * c;
     const b = this.buffer;
-    return createPose(skeleton, c, {
+    const p = createPose(skeleton, c, {
       r: new Float32Array(b, rOff, 4 * n),
       t: new Float32Array(b, tOff, 3 * n),
       channels: new Float32Array(b, cOff, c),
       has: new Uint8Array(b, hOff, n),
       hasChannel: new Uint8Array(b, hOff + n, c),
     });
+    return {
+      nJoints: p.nJoints, t: p.t, r: p.r, has: p.has, channels: p.channels, hasChannel: p.hasChannel,
+      rByteOffset: rOff, tByteOffset: tOff, arenaKey: this.key,
+    };
   }
 
   bindLayout(layout: BlendLayout): WasmBlendLayout {
@@ -196,23 +215,24 @@ class Arena implements WasmPoseArena {
   ): void {
     if (this.isDisposed) throw new Error('[pose] wasm arena is disposed');
     if (wl.arenaKey !== this.key) throw new Error('[pose] blend layout was bound by another arena');
-    const b = this.buffer, nJ = wl.nJoints, additive = wl.layout.additive;
-    if (out.r.buffer !== b || out.t.buffer !== b || out.nJoints !== nJ) {
+    const key = this.key, nJ = wl.nJoints, additive = wl.layout.additive;
+    const o = out as WasmPose;
+    if (o.arenaKey !== key || o.nJoints !== nJ) {
       throw new Error('[pose] blend output is not a pose of this arena with the layout\'s joints');
     }
     const i32 = this.i32, f64 = this.f64;
     for (let i = 0; i < wl.nInputs; i++) {
       if (additive[i] === 1) continue;
-      const p = inputs[i];
-      if (p.r.buffer !== b || p.t.buffer !== b || p.nJoints !== nJ) {
+      const p = inputs[i] as WasmPose;
+      if (p.arenaKey !== key || p.nJoints !== nJ) {
         throw new Error(`[pose] blend input ${i} is not a pose of this arena with the layout's joints`);
       }
       const w = weights[i];
-      i32[4 * i] = p.r.byteOffset;
-      i32[4 * i + 1] = p.t.byteOffset;
+      i32[4 * i] = p.rByteOffset;
+      i32[4 * i + 1] = p.tByteOffset;
       f64[2 * i + 1] = w > 0 && w !== Infinity ? w : 0;
     }
-    this.kernel.blendLinear(out.r.byteOffset, out.t.byteOffset, wl.byteOffset, refValid ? 1 : 0);
+    this.kernel.blendLinear(o.rByteOffset, o.tByteOffset, wl.byteOffset, refValid ? 1 : 0);
   }
 
   dispose(): void {

@@ -1,7 +1,7 @@
-import { expect, test } from 'vitest';
-import { createDemoClips, createDemoPoseGraph, createStandardRegistry } from '../../../src/choreographers/index.ts';
-import { createWorld } from '../../../src/core/world/index.ts';
-import { sampleAllocations } from '../../helpers/allocation.ts';
+import { expect } from 'vitest';
+import { createDemoClips, createDemoPoseGraph, createStandardRegistry } from '../../src/choreographers/index.ts';
+import { createWorld } from '../../src/core/world/index.ts';
+import { sampleAllocations } from './allocation.ts';
 
 /** The demo graph with every standard filter and probe spliced in before the output. */
 function graphWithEveryNodeKind() {
@@ -21,13 +21,19 @@ function graphWithEveryNodeKind() {
   return graph;
 }
 
-test('running a compiled graph for 100,000 frames allocates nothing in the project code', async () => {
+/**
+ * Runs the allocation check for one blend kernel. Each kernel has its own test file: a
+ * process that runs both kernels through the same functions deoptimizes them, and code that
+ * is not optimized boxes every double it reads, which this check would see.
+ */
+export async function expectNoAllocationOver100kFrames(poseKernel: 'wasm' | 'js'): Promise<void> {
   const scene = {
     kind: 'adapt-scene', schemaVersion: 1, seed: 7,
     characterTypes: [{ id: 't', skeleton: { builtin: 'referenceHumanoid' }, posegraph: graphWithEveryNodeKind() }],
     characters: [{ id: 'a', type: 't' }, { id: 'b', type: 't', position: [1, 0, 0] }],
   };
-  const world = createWorld(scene, { registry: createStandardRegistry(), clips: createDemoClips() });
+  const world = createWorld(scene, { registry: createStandardRegistry(), clips: createDemoClips(), poseKernel });
+  expect(world.poseKernel).toBe(poseKernel);
   const a = world.characters[0].coordinator;
   // Warm up: bind-time caches (clips bind on first use) and the JIT's tiers. Interpreted and
   // baseline code boxes every double it touches, so the measurement starts once the hot
@@ -53,16 +59,5 @@ test('running a compiled graph for 100,000 frames allocates nothing in the proje
   expect(bytes, JSON.stringify(ours, null, 1)).toBeLessThan(100_000);
   expect(world.frame).toBe(140_000);
   expect(Number.isFinite(world.poseHash())).toBe(true);
-}, 120_000);
+}
 
-test('the allocation probe itself sees an allocation in project-like code', async () => {
-  const keep: number[][] = [];
-  const sites = await sampleAllocations(() => {
-    for (let i = 0; i < 20_000; i++) {
-      const pair = [i, i];
-      if (i % 5000 === 0) keep.push(pair);
-    }
-  }, 128);
-  expect(sites.some((s) => s.url.endsWith('allocation.test.ts'))).toBe(true);
-  expect(keep).toHaveLength(4);
-});
