@@ -7,7 +7,7 @@
  * freezes it, `speed` { value } sets the playback rate. Status: "playing", "done" (a
  * non-looping clip reached its end), "stopped" or "empty".
  */
-import { bindClip, sampleClip, type BoundClip, type ClipLibrary } from '../../core/clip/index.ts';
+import { sampleClip, type BoundClip, type ClipLibrary } from '../../core/clip/index.ts';
 import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
 import type { Pose } from '../../core/pose/index.ts';
 import { namedMask, type SkeletonDef } from '../../core/skeleton/index.ts';
@@ -47,7 +47,10 @@ interface EventMessage extends Message {
 
 class ClipPlayer implements Choreographer {
   readonly state: ClipPlayerState;
-  private readonly bound = new Map<string, BoundClip | null>();
+  /** The clip `state.clip` names, resolved when the name changes (never per frame). */
+  private currentName = '';
+  private current: BoundClip | null = null;
+  private currentEvents: readonly EventMessage[] = [];
   private readonly events = new Map<string, EventMessage[]>();
 
   constructor(
@@ -62,18 +65,21 @@ class ClipPlayer implements Choreographer {
     };
   }
 
-  /** Binds a clip once, on first use (bind-time work, cached). */
-  private clipFor(name: string): BoundClip | null {
-    let b = this.bound.get(name);
-    if (b === undefined) {
-      const def = this.clips.get(name);
-      b = def ? bindClip(def, this.skeleton) : null;
-      this.bound.set(name, b);
-      this.events.set(name, (def?.events ?? []).map((e) => ({
+  /** Resolves the bound clip and its event messages for `state.clip` when it has changed. */
+  private resolve(): BoundClip | null {
+    const name = this.state.clip;
+    if (name === this.currentName) return this.current;
+    this.currentName = name;
+    this.current = name === '' ? null : (this.clips.bound(name, this.skeleton) ?? null);
+    let events = this.events.get(name);
+    if (!events) {
+      events = (this.current?.clip.events ?? []).map((e) => ({
         type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: this.id },
-      })));
+      }) as EventMessage);
+      this.events.set(name, events);
     }
-    return b;
+    this.currentEvents = events;
+    return this.current;
   }
 
   private loops(b: BoundClip): boolean {
@@ -82,7 +88,7 @@ class ClipPlayer implements Choreographer {
 
   update(frame: FrameContext, shadow: Pose): void {
     const s = this.state;
-    const b = s.clip === '' ? null : this.clipFor(s.clip);
+    const b = this.resolve();
     if (b === null) return;
     if (!s.started) {
       s.started = true;
@@ -104,8 +110,8 @@ class ClipPlayer implements Choreographer {
 
   /** Broadcasts the events in [from, to) of clip time, across a loop's wrap. */
   private broadcastEvents(frame: FrameContext, b: BoundClip, from: number, to: number, loop: boolean): void {
-    const list = this.events.get(this.state.clip);
-    if (!list || list.length === 0) return;
+    const list = this.currentEvents;
+    if (list.length === 0) return;
     const d = b.duration;
     for (let i = 0; i < list.length; i++) {
       const t = list[i].data.time;

@@ -7,6 +7,8 @@
  *   r[(k * nJoints + c) * 4 + 0..3]   local rotation x y z w
  * A clip without `t` leaves translations at the pose's current values (usually rest).
  */
+import type { SkeletonDef } from '../skeleton/index.ts';
+import { bindClip, type BoundClip } from './sample.ts';
 
 /** A named moment in a clip (footstep, grab, release, or an author's own). */
 export interface ClipEvent {
@@ -33,13 +35,38 @@ export interface ClipDef {
 export interface ClipLibrary {
   get(name: string): ClipDef | undefined;
   names(): string[];
+  /**
+   * The clip bound to `skeleton`, bound once and shared by every character of that skeleton
+   * (so a thousand characters hold one binding, not a thousand). Undefined for an unknown
+   * name. Bind-time: the first call per (clip, skeleton) allocates.
+   */
+  bound(name: string, skeleton: SkeletonDef): BoundClip | undefined;
 }
 
 /** A library over a list of clips; later duplicates replace earlier ones. */
 export function createClipLibrary(clips: readonly ClipDef[]): ClipLibrary {
   const map = new Map<string, ClipDef>();
   for (const c of clips) map.set(c.name, c);
-  return { get: (name) => map.get(name), names: () => [...map.keys()] };
+  const bindings = new WeakMap<SkeletonDef, Map<string, BoundClip>>();
+  return {
+    get: (name) => map.get(name),
+    names: () => [...map.keys()],
+    bound(name, skeleton) {
+      let perSkeleton = bindings.get(skeleton);
+      if (!perSkeleton) {
+        perSkeleton = new Map();
+        bindings.set(skeleton, perSkeleton);
+      }
+      let b = perSkeleton.get(name);
+      if (!b) {
+        const def = map.get(name);
+        if (!def) return undefined;
+        b = bindClip(def, skeleton);
+        perSkeleton.set(name, b);
+      }
+      return b;
+    },
+  };
 }
 
 /** The clip's length in seconds. */

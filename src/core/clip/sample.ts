@@ -58,22 +58,29 @@ export function sampleClip(bound: BoundClip, at: { readonly time: number }, out:
   const k1 = nf > 1 ? k0 + 1 : 0;
   const a = nf > 1 ? f - k0 : 0;
   const b = 1 - a;
-  const r = clip.r, t = clip.t, or = out.r, ot = out.t;
+  const r = clip.r, or = out.r;
+  const base0 = k0 * nj, base1 = k1 * nj;
   for (let c = 0; c < nj; c++) {
     const j = targets[c];
     if (j < 0) continue;
-    const i0 = (k0 * nj + c) * 4, i1 = (k1 * nj + c) * 4, j4 = 4 * j;
+    const i0 = (base0 + c) * 4, i1 = (base1 + c) * 4, j4 = 4 * j;
     const x0 = r[i0], y0 = r[i0 + 1], z0 = r[i0 + 2], w0 = r[i0 + 3];
-    let x1 = r[i1], y1 = r[i1 + 1], z1 = r[i1 + 2], w1 = r[i1 + 3];
-    if (x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1 < 0) { x1 = -x1; y1 = -y1; z1 = -z1; w1 = -w1; }
-    const x = x0 * b + x1 * a, y = y0 * b + y1 * a, z = z0 * b + z1 * a, w = w0 * b + w1 * a;
+    const x1 = r[i1], y1 = r[i1 + 1], z1 = r[i1 + 2], w1 = r[i1 + 3];
+    // the shorter arc: flip the second key's weight, not its four values
+    const a1 = x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1 < 0 ? -a : a;
+    const x = x0 * b + x1 * a1, y = y0 * b + y1 * a1, z = z0 * b + z1 * a1, w = w0 * b + w1 * a1;
     const inv = 1 / Math.sqrt(x * x + y * y + z * z + w * w);
     or[j4] = x * inv; or[j4 + 1] = y * inv; or[j4 + 2] = z * inv; or[j4 + 3] = w * inv;
-    if (t !== undefined) {
-      const p0 = (k0 * nj + c) * 3, p1 = (k1 * nj + c) * 3, j3 = 3 * j;
-      ot[j3] = t[p0] * b + t[p1] * a;
-      ot[j3 + 1] = t[p0 + 1] * b + t[p1 + 1] * a;
-      ot[j3 + 2] = t[p0 + 2] * b + t[p1 + 2] * a;
-    }
+  }
+  const t = clip.t;
+  if (t === undefined) return;
+  const ot = out.t;
+  for (let c = 0; c < nj; c++) {
+    const j = targets[c];
+    if (j < 0) continue;
+    const p0 = (base0 + c) * 3, p1 = (base1 + c) * 3, j3 = 3 * j;
+    ot[j3] = t[p0] * b + t[p1] * a;
+    ot[j3 + 1] = t[p0 + 1] * b + t[p1 + 1] * a;
+    ot[j3 + 2] = t[p0 + 2] * b + t[p1 + 2] * a;
   }
 }

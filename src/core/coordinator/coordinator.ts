@@ -8,7 +8,7 @@
  * first.
  */
 import {
-  blendPoses, blendPosesWasm, copyPose, createBlendScratch, createPose, smoothParams,
+  blendPoses, blendPosesWasm, createBlendScratch, createPose, smoothParams,
   type BlendScratch, type Pose, type WasmBlendLayout, type WasmPoseArena,
 } from '../pose/index.ts';
 import type { ClipLibrary } from '../clip/index.ts';
@@ -88,54 +88,93 @@ export interface Coordinator {
 
 /** Instantiates a coordinator over a compiled graph. Bind-time: allocates. */
 export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptions): Coordinator {
-  const { registry, skeleton, clips } = options;
-  const arena = options.arena;
-  const alloc = arena ? (s: SkeletonDef) => arena.allocPose(s) : (s: SkeletonDef) => createPose(s);
-  const slots: Pose[] = [];
-  for (let s = 0; s < plan.nSlots; s++) {
-    const pose = alloc(skeleton);
-    pose.has.set(plan.contributions[s]);
-    slots.push(pose);
-  }
-  const finalPose = alloc(skeleton);
-  const refValid = new Uint8Array(plan.blends.length);
-  const bus: MessageBus = createMessageBus();
-  const chors: Choreographer[] = plan.choreographers.map((c) => {
-    const type = registry.choreographers.get(c.type);
-    if (!type) throw new Error(`[coordinator] unknown choreographer type "${c.type}"`);
-    return type.create(c.params, { skeleton, clips, mask: c.mask, id: c.nodeId, paramIndex: (name) => plan.params.names.indexOf(name) });
-  });
-  const filters: PoseFilter[] = plan.filters.map((f) => {
-    const type = registry.filters.get(f.type);
-    if (!type) throw new Error(`[coordinator] unknown filter type "${f.type}"`);
-    return type.create(f.params, { skeleton, id: f.nodeId });
-  });
-  const probes: PoseProbe[] = plan.probes.map((p) => {
-    const type = registry.probes.get(p.type);
-    if (!type) throw new Error(`[coordinator] unknown probe type "${p.type}"`);
-    return type.create(p.params, { skeleton, id: p.nodeId });
-  });
-  const chorIndex = new Map(plan.choreographers.map((c, i) => [c.nodeId, i]));
-  const paramIndex = new Map(plan.params.names.map((n, i) => [n, i]));
-  const nParams = plan.params.names.length;
-  const current = Float64Array.from(plan.params.defaults);
-  const target = Float64Array.from(plan.params.defaults);
-  const previous = new Float64Array(nParams).fill(NaN);
-  const weights = new Float64Array(plan.weights.constant.length);
-  const shares: ShareState = createShareState(plan);
-  const scratch: BlendScratch = createBlendScratch(plan.nJoints);
-  const blendInputs: Pose[][] = plan.blends.map((b) => Array.from(b.inputSlots, (s) => slots[s]));
-  const wasmLayouts: (WasmBlendLayout | null)[] = plan.blends.map((b) => (arena ? arena.bindLayout(b.layout) : null));
-  const blendWeights: Float64Array[] = plan.blends.map((b) => weights.subarray(b.weightBase, b.weightBase + b.inputSlots.length));
-  const ctx: FrameContext = {
-    dt: 0, time: 0, frame: 0, params: current,
-    root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 },
-    rng: { next: () => 0 },
-    bus,
-  };
+  return new PoseCoordinator(plan, options);
+}
 
-  function evaluateWeights(): void {
-    const w = plan.weights;
+/**
+ * The coordinator as a class, so that every character's instance shares one set of methods:
+ * call sites stay monomorphic and the JIT optimizes them once for all characters.
+ */
+class PoseCoordinator implements Coordinator {
+  readonly plan: CompiledGraph;
+  readonly skeleton: SkeletonDef;
+  readonly finalPose: Pose;
+  private readonly arena: WasmPoseArena | undefined;
+  private readonly slots: Pose[] = [];
+  private readonly refValid: Uint8Array;
+  private readonly bus: MessageBus = createMessageBus();
+  private readonly chors: Choreographer[];
+  private readonly filters: PoseFilter[];
+  private readonly probes: PoseProbe[];
+  private readonly chorIndex: Map<string, number>;
+  private readonly paramIndex: Map<string, number>;
+  private readonly nParams: number;
+  private readonly current: Float64Array;
+  private readonly target: Float64Array;
+  private readonly previous: Float64Array;
+  private readonly weights: Float64Array;
+  private readonly shares: ShareState;
+  private readonly scratch: BlendScratch;
+  private readonly blendInputs: Pose[][];
+  private readonly wasmLayouts: (WasmBlendLayout | null)[];
+  private readonly blendWeights: Float64Array[];
+  private readonly ctx: FrameContext;
+
+  constructor(plan: CompiledGraph, options: CoordinatorOptions) {
+    const { registry, skeleton, clips, arena } = options;
+    this.plan = plan;
+    this.skeleton = skeleton;
+    this.arena = arena;
+    for (let s = 0; s < plan.nSlots; s++) {
+      const pose = arena ? arena.allocPose(skeleton) : createPose(skeleton);
+      pose.has.set(plan.contributions[s]);
+      this.slots.push(pose);
+    }
+    // The output reads its input's slot: the final pose is that slot, with no copy.
+    this.finalPose = this.slots[plan.outputSlot];
+    this.refValid = new Uint8Array(plan.blends.length);
+    this.chors = plan.choreographers.map((c) => {
+      const type = registry.choreographers.get(c.type);
+      if (!type) throw new Error(`[coordinator] unknown choreographer type "${c.type}"`);
+      return type.create(c.params, { skeleton, clips, mask: c.mask, id: c.nodeId, paramIndex: (name) => plan.params.names.indexOf(name) });
+    });
+    this.filters = plan.filters.map((f) => {
+      const type = registry.filters.get(f.type);
+      if (!type) throw new Error(`[coordinator] unknown filter type "${f.type}"`);
+      return type.create(f.params, { skeleton, id: f.nodeId });
+    });
+    this.probes = plan.probes.map((p) => {
+      const type = registry.probes.get(p.type);
+      if (!type) throw new Error(`[coordinator] unknown probe type "${p.type}"`);
+      return type.create(p.params, { skeleton, id: p.nodeId });
+    });
+    this.chorIndex = new Map(plan.choreographers.map((c, i) => [c.nodeId, i]));
+    this.paramIndex = new Map(plan.params.names.map((n, i) => [n, i]));
+    this.nParams = plan.params.names.length;
+    this.current = Float64Array.from(plan.params.defaults);
+    this.target = Float64Array.from(plan.params.defaults);
+    this.previous = Float64Array.from(plan.params.defaults);
+    this.weights = new Float64Array(plan.weights.constant.length);
+    this.shares = createShareState(plan);
+    this.scratch = createBlendScratch(plan.nJoints);
+    this.blendInputs = plan.blends.map((b) => Array.from(b.inputSlots, (s) => this.slots[s]));
+    this.wasmLayouts = plan.blends.map((b) => (arena ? arena.bindLayout(b.layout) : null));
+    const weights = this.weights;
+    this.blendWeights = plan.blends.map((b) => weights.subarray(b.weightBase, b.weightBase + b.inputSlots.length));
+    this.ctx = {
+      dt: 0, time: 0, frame: 0, params: this.current,
+      root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 },
+      rng: { next: () => 0 },
+      bus: this.bus,
+    };
+    // Weights and shares follow the parameters; compute them once now, since a graph with
+    // constant weights (or no parameters at all) never sees a parameter change.
+    this.evaluateWeights();
+    computeShares(plan, this.weights, this.shares);
+  }
+
+  private evaluateWeights(): void {
+    const w = this.plan.weights, weights = this.weights, current = this.current;
     for (let k = 0; k < weights.length; k++) {
       let v = w.constant[k];
       const end = w.start[k] + w.count[k];
@@ -147,30 +186,39 @@ export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptio
     }
   }
 
-  function deliver(): void {
+  /** Delivers last frame's direct messages and broadcasts. */
+  private deliver(): void {
+    const bus = this.bus, chors = this.chors;
     bus.beginFrame();
-    for (let i = 0; i < bus.nPending(); i++) chors[bus.pendingTarget(i)].receive(bus.pendingMessage(i));
-    for (let i = 0; i < bus.nDelivering(); i++) {
+    const nPending = bus.nPending();
+    for (let i = 0; i < nPending; i++) chors[bus.pendingTarget(i)].receive(bus.pendingMessage(i));
+    const nDelivering = bus.nDelivering();
+    for (let i = 0; i < nDelivering; i++) {
       const m = bus.delivering(i);
       for (let c = 0; c < chors.length; c++) chors[c].onBroadcast?.(m);
       bus.notify(m);
     }
   }
 
-  // Weights and shares follow the parameters; compute them once now, since a graph with
-  // constant weights (or no parameters at all) never sees a parameter change.
-  evaluateWeights();
-  computeShares(plan, weights, shares);
-
-  function update(step: StepClock, root: RootState, rng: RandomSource): Pose {
+  update(step: StepClock, root: RootState, rng: RandomSource): Pose {
+    const ctx = this.ctx, plan = this.plan, slots = this.slots, shares = this.shares;
     ctx.dt = step.dt; ctx.time = step.time; ctx.frame = step.frame; ctx.root = root; ctx.rng = rng;
-    deliver();
-    smoothParams(current, target, plan.params.rates, plan.params.lo, plan.params.hi, nParams, step);
-    let changed = false;
-    for (let i = 0; i < nParams; i++) if (current[i] !== previous[i]) { changed = true; previous[i] = current[i]; }
-    if (changed) {
-      evaluateWeights();
-      computeShares(plan, weights, shares);
+    this.deliver();
+    const nParams = this.nParams;
+    if (nParams > 0) {
+      const current = this.current, previous = this.previous;
+      smoothParams(current, this.target, plan.params.rates, plan.params.lo, plan.params.hi, nParams, step);
+      let changed = false;
+      for (let i = 0; i < nParams; i++) {
+        if (current[i] !== previous[i]) {
+          changed = true;
+          previous[i] = current[i];
+        }
+      }
+      if (changed) {
+        this.evaluateWeights();
+        computeShares(plan, this.weights, shares);
+      }
     }
     const ops = plan.ops;
     for (let k = 0; k < ops.length; k++) {
@@ -185,15 +233,19 @@ export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptio
             shadow.r.set(input.r);
           }
           // A bypassed generator keeps its last shadow; a bypassed transformer passes its input through.
-          if (shares.bypassed[op.index] === 0) chors[op.index].update(ctx, shadow);
+          if (shares.bypassed[op.index] === 0) this.chors[op.index].update(ctx, shadow);
           break;
         }
         case 'blend': {
           const b = plan.blends[op.index];
-          const wl = wasmLayouts[op.index];
-          if (arena && wl) blendPosesWasm(arena, wl, slots[b.slot], blendInputs[op.index], blendWeights[op.index], b.layout, scratch, skeleton, refValid[op.index] === 1);
-          else blendPoses(slots[b.slot], blendInputs[op.index], blendWeights[op.index], b.layout, scratch, skeleton, refValid[op.index] === 1);
-          refValid[op.index] = 1;
+          const wl = this.wasmLayouts[op.index];
+          const refValid = this.refValid[op.index] === 1;
+          if (this.arena !== undefined && wl !== null) {
+            blendPosesWasm(this.arena, wl, slots[b.slot], this.blendInputs[op.index], this.blendWeights[op.index], b.layout, this.scratch, this.skeleton, refValid);
+          } else {
+            blendPoses(slots[b.slot], this.blendInputs[op.index], this.blendWeights[op.index], b.layout, this.scratch, this.skeleton, refValid);
+          }
+          this.refValid[op.index] = 1;
           break;
         }
         case 'filter': {
@@ -201,89 +253,111 @@ export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptio
           const out = slots[f.slot], input = slots[f.inputSlot];
           out.t.set(input.t);
           out.r.set(input.r);
-          filters[op.index].apply(ctx, out);
+          this.filters[op.index].apply(ctx, out);
           break;
         }
         case 'probe':
-          probes[op.index].check(ctx, slots[plan.probes[op.index].inputSlot]);
+          this.probes[op.index].check(ctx, slots[plan.probes[op.index].inputSlot]);
           break;
       }
     }
-    const out = slots[plan.outputSlot];
-    finalPose.t.set(out.t);
-    finalPose.r.set(out.r);
-    finalPose.has.set(out.has);
-    return finalPose;
+    return this.finalPose;
   }
 
-  function index(name: string): number {
-    const i = paramIndex.get(name);
+  private index(name: string): number {
+    const i = this.paramIndex.get(name);
     return i === undefined ? -1 : i;
   }
 
-  const nodeStates = (): object[] => [...chors.map((c) => c.state), ...filters.map((f) => f.state), ...probes.map((p) => p.state)];
+  paramNames(): readonly string[] {
+    return this.plan.params.names;
+  }
 
-  return {
-    plan, skeleton, finalPose, update,
-    paramNames: () => plan.params.names,
-    setParam(name, value) {
-      const i = index(name);
-      if (i < 0 || !Number.isFinite(value)) return false;
-      target[i] = Math.min(plan.params.hi[i], Math.max(plan.params.lo[i], value));
-      return true;
-    },
-    setParamNow(name, value) {
-      const i = index(name);
-      if (i < 0 || !Number.isFinite(value)) return false;
-      target[i] = current[i] = Math.min(plan.params.hi[i], Math.max(plan.params.lo[i], value));
-      return true;
-    },
-    getParam: (name) => (index(name) < 0 ? NaN : current[index(name)]),
-    getParamTarget: (name) => (index(name) < 0 ? NaN : target[index(name)]),
-    choreographerIds: () => plan.choreographers.map((c) => c.nodeId),
-    send(id, message) {
-      const c = chorIndex.get(id);
-      if (c === undefined) return false;
-      bus.queue(c, message);
-      return true;
-    },
-    broadcast: (message) => bus.broadcast(message),
-    subscribe: (listener) => bus.subscribe(listener),
-    shareOf(id) {
-      const c = chorIndex.get(id);
-      if (c === undefined) return undefined;
-      return shares.choreographer.subarray(c * plan.nJoints, (c + 1) * plan.nJoints);
-    },
-    isBypassed: (id) => {
-      const c = chorIndex.get(id);
-      return c !== undefined && shares.bypassed[c] === 1;
-    },
-    status: (id) => {
-      const c = chorIndex.get(id);
-      return c === undefined ? undefined : chors[c].status?.();
-    },
-    snapshot() {
-      return {
-        current: current.slice(), target: target.slice(),
-        nodeStates: nodeStates().map((s) => structuredClone(s)),
-        slotT: slots.map((p) => p.t.slice()), slotR: slots.map((p) => p.r.slice()),
-        refValid: refValid.slice(),
-        ...bus.snapshot(),
-      };
-    },
-    restore(snap) {
-      current.set(snap.current);
-      target.set(snap.target);
-      previous.fill(NaN);
-      const states = nodeStates();
-      for (let i = 0; i < states.length; i++) copyPlainState(states[i], snap.nodeStates[i]);
-      for (let s = 0; s < slots.length; s++) {
-        slots[s].t.set(snap.slotT[s]);
-        slots[s].r.set(snap.slotR[s]);
-      }
-      refValid.set(snap.refValid);
-      bus.restore(snap);
-      copyPose(finalPose, slots[plan.outputSlot]);
-    },
-  };
+  setParam(name: string, value: number): boolean {
+    const i = this.index(name);
+    if (i < 0 || !Number.isFinite(value)) return false;
+    this.target[i] = Math.min(this.plan.params.hi[i], Math.max(this.plan.params.lo[i], value));
+    return true;
+  }
+
+  setParamNow(name: string, value: number): boolean {
+    const i = this.index(name);
+    if (i < 0 || !Number.isFinite(value)) return false;
+    this.target[i] = this.current[i] = Math.min(this.plan.params.hi[i], Math.max(this.plan.params.lo[i], value));
+    return true;
+  }
+
+  getParam(name: string): number {
+    const i = this.index(name);
+    return i < 0 ? NaN : this.current[i];
+  }
+
+  getParamTarget(name: string): number {
+    const i = this.index(name);
+    return i < 0 ? NaN : this.target[i];
+  }
+
+  choreographerIds(): readonly string[] {
+    return this.plan.choreographers.map((c) => c.nodeId);
+  }
+
+  send(id: string, message: Message): boolean {
+    const c = this.chorIndex.get(id);
+    if (c === undefined) return false;
+    this.bus.queue(c, message);
+    return true;
+  }
+
+  broadcast(message: Message): void {
+    this.bus.broadcast(message);
+  }
+
+  subscribe(listener: (message: Message) => void): () => void {
+    return this.bus.subscribe(listener);
+  }
+
+  shareOf(id: string): Float32Array | undefined {
+    const c = this.chorIndex.get(id);
+    if (c === undefined) return undefined;
+    const n = this.plan.nJoints;
+    return this.shares.choreographer.subarray(c * n, (c + 1) * n);
+  }
+
+  isBypassed(id: string): boolean {
+    const c = this.chorIndex.get(id);
+    return c !== undefined && this.shares.bypassed[c] === 1;
+  }
+
+  status(id: string): string | undefined {
+    const c = this.chorIndex.get(id);
+    return c === undefined ? undefined : this.chors[c].status?.();
+  }
+
+  private nodeStates(): object[] {
+    return [...this.chors.map((c) => c.state), ...this.filters.map((f) => f.state), ...this.probes.map((p) => p.state)];
+  }
+
+  snapshot(): CoordinatorSnapshot {
+    return {
+      current: this.current.slice(), target: this.target.slice(),
+      nodeStates: this.nodeStates().map((s) => structuredClone(s)),
+      slotT: this.slots.map((p) => p.t.slice()), slotR: this.slots.map((p) => p.r.slice()),
+      refValid: this.refValid.slice(),
+      ...this.bus.snapshot(),
+    };
+  }
+
+  restore(snap: CoordinatorSnapshot): void {
+    this.current.set(snap.current);
+    this.target.set(snap.target);
+    this.previous.fill(NaN); // recompute weights and shares on the next update
+    const states = this.nodeStates();
+    for (let i = 0; i < states.length; i++) copyPlainState(states[i], snap.nodeStates[i]);
+    for (let s = 0; s < this.slots.length; s++) {
+      this.slots[s].t.set(snap.slotT[s]);
+      this.slots[s].r.set(snap.slotR[s]);
+    }
+    this.refValid.set(snap.refValid);
+    this.bus.restore(snap);
+  }
 }

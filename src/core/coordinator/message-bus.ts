@@ -43,55 +43,89 @@ function push<T>(q: Queue<T>, item: T): void {
 
 /** Creates an empty bus. */
 export function createMessageBus(): MessageBus {
-  let nextTargets: Queue<number> = { items: [], count: 0 };
-  let nextMessages: Queue<Message> = { items: [], count: 0 };
-  let nextBroadcasts: Queue<Message> = { items: [], count: 0 };
-  let curTargets: Queue<number> = { items: [], count: 0 };
-  let curMessages: Queue<Message> = { items: [], count: 0 };
-  let curBroadcasts: Queue<Message> = { items: [], count: 0 };
-  let listeners: readonly ((message: Message) => void)[] = [];
-  return {
-    queue(target, message) {
-      push(nextTargets, target);
-      push(nextMessages, message);
-    },
-    broadcast(message) {
-      push(nextBroadcasts, message);
-    },
-    beginFrame() {
-      const t = curTargets, m = curMessages, b = curBroadcasts;
-      curTargets = nextTargets; curMessages = nextMessages; curBroadcasts = nextBroadcasts;
-      t.count = 0; m.count = 0; b.count = 0;
-      nextTargets = t; nextMessages = m; nextBroadcasts = b;
-    },
-    nPending: () => curTargets.count,
-    pendingTarget: (i) => curTargets.items[i],
-    pendingMessage: (i) => curMessages.items[i],
-    nDelivering: () => curBroadcasts.count,
-    delivering: (i) => curBroadcasts.items[i],
-    notify(message) {
-      const ls = listeners;
-      for (let i = 0; i < ls.length; i++) ls[i](message);
-    },
-    subscribe(listener) {
-      listeners = [...listeners, listener];
-      return () => {
-        listeners = listeners.filter((l) => l !== listener);
-      };
-    },
-    snapshot() {
-      return {
-        pending: nextTargets.items.slice(0, nextTargets.count).map((to, i) => ({ to, message: structuredClone(nextMessages.items[i]) })),
-        broadcasts: nextBroadcasts.items.slice(0, nextBroadcasts.count).map((m) => structuredClone(m)),
-      };
-    },
-    restore(s) {
-      nextTargets.count = 0; nextMessages.count = 0; nextBroadcasts.count = 0;
-      for (const p of s.pending) {
-        push(nextTargets, p.to);
-        push(nextMessages, structuredClone(p.message));
-      }
-      for (const m of s.broadcasts) push(nextBroadcasts, structuredClone(m));
-    },
-  };
+  return new DoubleBufferedBus();
+}
+
+const emptyQueue = <T>(): Queue<T> => ({ items: [], count: 0 });
+
+/** The bus as a class, so all coordinators share its methods (monomorphic, optimized once). */
+class DoubleBufferedBus implements MessageBus {
+  private nextTargets: Queue<number> = emptyQueue();
+  private nextMessages: Queue<Message> = emptyQueue();
+  private nextBroadcasts: Queue<Message> = emptyQueue();
+  private curTargets: Queue<number> = emptyQueue();
+  private curMessages: Queue<Message> = emptyQueue();
+  private curBroadcasts: Queue<Message> = emptyQueue();
+  private listeners: readonly ((message: Message) => void)[] = [];
+
+  queue(target: number, message: Message): void {
+    push(this.nextTargets, target);
+    push(this.nextMessages, message);
+  }
+
+  broadcast(message: Message): void {
+    push(this.nextBroadcasts, message);
+  }
+
+  beginFrame(): void {
+    const t = this.curTargets, m = this.curMessages, b = this.curBroadcasts;
+    this.curTargets = this.nextTargets;
+    this.curMessages = this.nextMessages;
+    this.curBroadcasts = this.nextBroadcasts;
+    t.count = 0; m.count = 0; b.count = 0;
+    this.nextTargets = t;
+    this.nextMessages = m;
+    this.nextBroadcasts = b;
+  }
+
+  nPending(): number {
+    return this.curTargets.count;
+  }
+
+  pendingTarget(i: number): number {
+    return this.curTargets.items[i];
+  }
+
+  pendingMessage(i: number): Message {
+    return this.curMessages.items[i];
+  }
+
+  nDelivering(): number {
+    return this.curBroadcasts.count;
+  }
+
+  delivering(i: number): Message {
+    return this.curBroadcasts.items[i];
+  }
+
+  notify(message: Message): void {
+    const ls = this.listeners;
+    for (let i = 0; i < ls.length; i++) ls[i](message);
+  }
+
+  subscribe(listener: (message: Message) => void): () => void {
+    this.listeners = [...this.listeners, listener];
+    return () => {
+      this.listeners = this.listeners.filter((l) => l !== listener);
+    };
+  }
+
+  snapshot(): { pending: { to: number; message: Message }[]; broadcasts: Message[] } {
+    const { nextTargets, nextMessages, nextBroadcasts } = this;
+    return {
+      pending: nextTargets.items.slice(0, nextTargets.count).map((to, i) => ({ to, message: structuredClone(nextMessages.items[i]) })),
+      broadcasts: nextBroadcasts.items.slice(0, nextBroadcasts.count).map((m) => structuredClone(m)),
+    };
+  }
+
+  restore(s: { pending: readonly { to: number; message: Message }[]; broadcasts: readonly Message[] }): void {
+    this.nextTargets.count = 0;
+    this.nextMessages.count = 0;
+    this.nextBroadcasts.count = 0;
+    for (const p of s.pending) {
+      push(this.nextTargets, p.to);
+      push(this.nextMessages, structuredClone(p.message));
+    }
+    for (const m of s.broadcasts) push(this.nextBroadcasts, structuredClone(m));
+  }
 }

@@ -228,13 +228,16 @@ function applyAdditive(
     let dz = az * bw + aw * bz + ax * by - ay * bx;
     let dw = aw * bw - ax * bx - ay * by - az * bz;
     if (dw < 0) { dx = -dx; dy = -dy; dz = -dz; dw = -dw; }
-    // delta^w: same axis, angle scaled by w
-    const sinHalf = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    if (sinHalf > 1e-9) {
-      const half = Math.atan2(sinHalf, dw) * w;
-      const k2 = Math.sin(half) / sinHalf;
-      dx *= k2; dy *= k2; dz *= k2; dw = Math.cos(half);
-    }
+    // delta^w, a slerp from the identity: nlerp with its parameter corrected by Zeux
+    // Kapoulkine's fit ("Approximating slerp", 2015), within 0.05 degrees of the exact power
+    // at every angle and weight (tests/core/pose/blend-additive.test.ts) for the cost of a few
+    // multiplies instead of atan2, sin and cos. The normalization happens after the product.
+    const d = dw;
+    const ca = 1.0904 + d * (-3.2452 + d * (3.55645 - d * 1.43519));
+    const cb = 0.848013 + d * (-1.06021 + d * 0.215638);
+    const h = w - 0.5;
+    const wt = w + w * h * (w - 1) * (ca * h * h + cb);
+    dx *= wt; dy *= wt; dz *= wt; dw = 1 - wt + wt * dw;
     // out = out * delta^w
     const ox = or[j4], oy = or[j4 + 1], oz = or[j4 + 2], ow = or[j4 + 3];
     tmp[0] = ox * dw + ow * dx + oy * dz - oz * dy;

@@ -84,3 +84,24 @@ describe('blendPoses: additive inputs', () => {
     }
   });
 });
+
+describe('the additive power', () => {
+  it('scaling an additive rotation by its weight stays within 0.05 degrees of the exact slerp from the identity', () => {
+    const chain = makeChain({ n: 1 });
+    let worst = 0;
+    for (let angleDeg = 0; angleDeg <= 170; angleDeg += 5) {
+      for (let w = 0; w <= 1.0001; w += 0.05) {
+        const base = makePose(chain, { maxAngleDeg: 0 });
+        const add = makePose(chain, { maxAngleDeg: 0 });
+        const half = (angleDeg * Math.PI) / 360;
+        const axis = [0.48, -0.6, 0.64];
+        add.r.set([axis[0] * Math.sin(half), axis[1] * Math.sin(half), axis[2] * Math.sin(half), Math.cos(half)], 0);
+        const out = blendOnce(chain, [base, add], [1, w], [fullMask(1), fullMask(1)], { additive: [false, true] });
+        const exactHalf = half * w;
+        const exact = new Float64Array([axis[0] * Math.sin(exactHalf), axis[1] * Math.sin(exactHalf), axis[2] * Math.sin(exactHalf), Math.cos(exactHalf)]);
+        worst = Math.max(worst, quatAngleDeg(out.r, 0, exact, 0));
+      }
+    }
+    expect(worst).toBeLessThan(0.05);
+  });
+});
