@@ -2,4 +2,3 @@
 export * from './viewer.ts';
 export * from './skeleton-view.ts';
 export * from './bone-radii.ts';
-export * from './fixed-stepper.ts';

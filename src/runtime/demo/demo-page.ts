@@ -5,7 +5,8 @@
  */
 import { createDemoWorld } from '../../choreographers/index.ts';
 import type { SkeletonDef } from '../../core/skeleton/index.ts';
-import { createFixedStepper, createSkeletonView, createViewer, type SkeletonView, type Viewer } from '../../viewer/index.ts';
+import { createFixedStepLoop } from '../../core/world/index.ts';
+import { createSkeletonView, createViewer, type SkeletonView, type Viewer } from '../../viewer/index.ts';
 import { createParamPanel, paramRangesFrom, type ParamBounds, type ParamPanel, type ParamSource } from './param-panel.ts';
 import { installTestHook, isTestMode } from './test-hook.ts';
 
@@ -85,10 +86,11 @@ export function attachWorld(world: DemoWorld): void {
 
 /** Runs the world at 60 Hz simulated from the page's clock, drawing every display frame. */
 function runLoop(state: PageState): void {
-  const stepper = createFixedStepper({ dt: 1 / 60, maxSteps: 4 });
+  const loop = createFixedStepLoop({ rate: 60, maxStepsPerTick: 4 });
   const tick = (nowMs: number): void => {
-    const n = stepper.advance(nowMs / 1000);
+    const n = loop.tick(nowMs / 1000);
     if (state.world !== null && n > 0) state.world.step(n);
+    loop.advance(n);
     draw(state);
     requestAnimationFrame(tick);
   };
