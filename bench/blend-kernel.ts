@@ -12,6 +12,7 @@ import {
   blendPoses, createBlendLayout, createBlendScratch, type Pose,
 } from '../src/core/pose/index.ts';
 import { blendPosesWasm, createWasmPoseArena } from '../src/core/pose/wasm/index.ts';
+import { createRng } from '../src/core/world/index.ts';
 import {
   createReferenceHumanoid, createSkeletonDef, type JointSpec, type SkeletonDef,
 } from '../src/core/skeleton/index.ts';
@@ -35,16 +36,10 @@ export interface BlendKernelTiming {
   wasmMsPer1000: number;
 }
 
-/** mulberry32: seeded uniform numbers in [0, 1). */
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+/** The project's seeded stream (sfc32) as a function, for the fixtures below. */
+function seeded(seed: number): () => number {
+  const rng = createRng(seed);
+  return () => rng.next();
 }
 
 function makeSkeleton(joints: number): SkeletonDef {
@@ -98,7 +93,7 @@ export function measureBlendKernels(options: BlendKernelBenchOptions = {}): Blen
   const skeleton = makeSkeleton(nJoints);
   const results: BlendKernelTiming[] = [];
   for (const k of ks) {
-    const rng = mulberry32(1000 + k);
+    const rng = seeded(1000 + k);
     const poseBytes = (16 * nJoints + 4 * (3 * nJoints + 1) + nJoints + 15) & ~15;
     const arena = createWasmPoseArena({ capacityBytes: nChars * (k + 2) * poseBytes + 16 * 1024 });
     const full = new Uint8Array(nJoints).fill(1);
