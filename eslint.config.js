@@ -33,7 +33,13 @@ export default tseslint.config(
     languageOptions: { globals: { window: 'off', document: 'off', requestAnimationFrame: 'off' } },
     rules: { 'no-restricted-globals': ['error', 'window', 'document', 'navigator', 'requestAnimationFrame', 'HTMLElement'] },
   },
-  restrict(['src/choreographers/**'], [react, layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
+  // Choreographers use three.js only inside an adapter that wraps an off-the-shelf three.js
+  // controller (DESIGN.md section 5.7): folders named src/choreographers/three-*.
+  {
+    ...restrict(['src/choreographers/**'], [three, react, layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
+    ignores: ['src/choreographers/three-*/**'],
+  },
+  restrict(['src/choreographers/three-*/**'], [react, layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/behavior/**'], [three, react, layer('choreographers'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/assets/**'], [react, layer('choreographers'), layer('behavior'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/viewer/**'], [react, layer('runtime'), layer('editor')]),

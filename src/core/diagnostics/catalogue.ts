@@ -28,6 +28,7 @@ export const DIAGNOSTIC_CATALOGUE = {
   'posegraph/duplicate-input-index': { severity: 'error', title: 'Two edges into a blend share an input index' },
   'posegraph/single-input': { severity: 'error', title: 'A filter or probe needs exactly one input' },
   'posegraph/unknown-filter': { severity: 'error', title: 'Unknown filter or probe type' },
+  'posegraph/node-params': { severity: 'error', title: 'Filter or probe parameters do not match its schema' },
   'posegraph/unknown-joint': { severity: 'error', title: 'A joint name is not in the skeleton' },
   'posegraph/weight-ignored': { severity: 'warning', title: 'A weight on an edge that does not enter a blend is ignored' },
   'posegraph/additive-ignored': { severity: 'warning', title: 'Only an input of a blend can be additive' },

@@ -189,10 +189,16 @@ function checkFilterOrProbe(ctx: Ctx, i: number): void {
   if (node.type !== 'filter' && node.type !== 'probe') return;
   const isFilter = node.type === 'filter';
   const typeName = isFilter ? node.filter : node.probe;
-  const known = isFilter ? registry.filters.has(typeName) : registry.probes.has(typeName);
-  if (!known) {
+  const type = isFilter ? registry.filters.get(typeName) : registry.probes.get(typeName);
+  if (!type) {
     out.push(diagnostic('posegraph/unknown-filter', ['nodes', i, node.type],
       `${node.type} ${q(node.id)} names unknown ${node.type} type ${q(typeName)}`));
+  } else {
+    const parsed = type.paramsSchema.safeParse(node.params ?? {});
+    if (!parsed.success) {
+      out.push(diagnostic('posegraph/node-params', ['nodes', i, 'params'],
+        `${node.type} ${q(node.id)} (${q(typeName)}): ${zodMessages(parsed.error)}`));
+    }
   }
   const nIn = s.inputEdges[i].length;
   if (nIn !== 1) {

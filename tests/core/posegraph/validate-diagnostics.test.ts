@@ -137,6 +137,15 @@ const CASES: Record<PosegraphCode, Case> = {
     path: ['nodes', 11, 'filter'],
     mentions: ['"clampNode"', '"clamp"'],
   },
+  'posegraph/node-params': {
+    edit: (doc) => {
+      doc.nodes.push({ id: 'limit', type: 'filter', filter: 'jointLimit', params: { maxAngleDeg: -5 } });
+      doc.edges[12] = { from: 'blend4', to: 'limit' };
+      doc.edges.push({ from: 'limit', to: 'output' });
+    },
+    path: ['nodes', 11, 'params'],
+    mentions: ['filter "limit"', '"jointLimit"'],
+  },
   'posegraph/unknown-joint': {
     edit: (doc) => { doc.nodes[3].joints = ['neck', 'tail']; },
     path: ['nodes', 3, 'joints', 1],

@@ -8,6 +8,9 @@ import { describe, expect, it } from 'vitest';
 import { DIAGNOSTIC_CATALOGUE, hasErrors, type Diagnostic } from '../../../src/core/diagnostics/index.ts';
 import { parsePoseGraph, serializePoseGraph, validatePoseGraph, type PoseGraphValidation } from '../../../src/core/posegraph/validate.ts';
 import { createReferenceHumanoid } from '../../../src/core/skeleton/index.ts';
+import { createClipLibrary } from '../../../src/core/clip/index.ts';
+import { createCoordinator } from '../../../src/core/coordinator/index.ts';
+import { compilePoseGraph } from '../../../src/core/posegraph/index.ts';
 import { figure3Doc, makeFigure3Registry, type EditableGraphDoc } from '../../helpers/posegraph-doubles.ts';
 
 const registry = makeFigure3Registry();
@@ -112,6 +115,10 @@ function apply(doc: EditableGraphDoc, m: Mutation): void {
   }
 }
 
+const clips = createClipLibrary([]);
+const root = { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 };
+const rng = { next: () => 0.5 };
+
 describe('validatePoseGraph never throws', () => {
   it('on arbitrary JSON text', () => {
     fc.assert(
@@ -151,7 +158,7 @@ describe('validatePoseGraph never throws', () => {
     );
   });
 
-  it('on the Figure 3 fixture after random deletions, duplications, renames and retargets', () => {
+  it('on the Figure 3 fixture after random deletions, duplications, renames and retargets, and what it accepts compiles and runs', () => {
     let nValid = 0;
     const seen = new Set<string>();
     fc.assert(
@@ -165,6 +172,10 @@ describe('validatePoseGraph never throws', () => {
           nValid++;
           const again = parsePoseGraph(serializePoseGraph(result.graph), registry, skeleton);
           expect(again.ok && again.graph).toStrictEqual(result.graph);
+          // what validation accepts, the compiler and the coordinator take without throwing
+          const coordinator = createCoordinator(compilePoseGraph(result.graph, registry, skeleton), { registry, skeleton, clips });
+          for (let f = 0; f < 2; f++) coordinator.update({ dt: 1 / 60, time: f / 60, frame: f }, root, rng);
+          expect(coordinator.finalPose.r.every((x) => Number.isFinite(x))).toBe(true);
         }
       }),
       { seed: 20140104, numRuns: 2000 },
