@@ -7,10 +7,10 @@
  * freezes it, `speed` { value } sets the playback rate. Status: "playing", "done" (a
  * non-looping clip reached its end), "stopped" or "empty".
  */
-import { sampleClip, type BoundClip, type ClipLibrary } from '../../core/clip/index.ts';
+import type { BoundClip, SampledClip } from '../../core/clip/index.ts';
 import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
 import type { Pose } from '../../core/pose/index.ts';
-import { namedMask, type SkeletonDef } from '../../core/skeleton/index.ts';
+import { namedMask } from '../../core/skeleton/index.ts';
 import { z } from '../../core/zod.ts';
 
 /** Parameters of a clip player node. */
@@ -49,15 +49,13 @@ class ClipPlayer implements Choreographer {
   readonly state: ClipPlayerState;
   /** The clip `state.clip` names, resolved when the name changes (never per frame). */
   private currentName = '';
-  private current: BoundClip | null = null;
+  private current: SampledClip | null = null;
   private currentEvents: readonly EventMessage[] = [];
   private readonly events = new Map<string, EventMessage[]>();
 
   constructor(
     private readonly params: ClipPlayerParams,
-    private readonly skeleton: SkeletonDef,
-    private readonly clips: ClipLibrary,
-    private readonly id: string,
+    private readonly bind: BindContext,
   ) {
     this.state = {
       clip: params.clip ?? '', time: params.startTime, speed: params.speed,
@@ -65,16 +63,16 @@ class ClipPlayer implements Choreographer {
     };
   }
 
-  /** Resolves the bound clip and its event messages for `state.clip` when it has changed. */
-  private resolve(): BoundClip | null {
+  /** Resolves the sampled clip and its event messages for `state.clip` when it has changed. */
+  private resolve(): SampledClip | null {
     const name = this.state.clip;
     if (name === this.currentName) return this.current;
     this.currentName = name;
-    this.current = name === '' ? null : (this.clips.bound(name, this.skeleton) ?? null);
+    this.current = name === '' ? null : (this.bind.clip(name) ?? null);
     let events = this.events.get(name);
     if (!events) {
-      events = (this.current?.clip.events ?? []).map((e) => ({
-        type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: this.id },
+      events = (this.current?.bound.clip.events ?? []).map((e) => ({
+        type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: this.bind.id },
       }) as EventMessage);
       this.events.set(name, events);
     }
@@ -88,13 +86,14 @@ class ClipPlayer implements Choreographer {
 
   update(frame: FrameContext, shadow: Pose): void {
     const s = this.state;
-    const b = this.resolve();
-    if (b === null) return;
+    const sampled = this.resolve();
+    if (sampled === null) return;
+    const b = sampled.bound;
     if (!s.started) {
       s.started = true;
       if (this.params.randomPhase && b.duration > 0) s.time = frame.rng.next() * b.duration;
     }
-    sampleClip(b, s, shadow);
+    sampled.sample(s, shadow);
     if (!s.playing) return;
     const prev = s.time;
     let next = prev + frame.dt * s.speed;
@@ -149,5 +148,5 @@ export const clipPlayerType: ChoreographerType<ClipPlayerParams> = {
   paramsSchema: ClipPlayerParamsSchema,
   description: 'Plays clips from the library on its joints; broadcasts clip events.',
   defaultJoints: (skeleton) => namedMask(skeleton, 'fullBody'),
-  create: (params, bind: BindContext) => new ClipPlayer(params, bind.skeleton, bind.clips, bind.id),
+  create: (params, bind: BindContext) => new ClipPlayer(params, bind),
 };

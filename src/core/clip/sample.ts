@@ -84,3 +84,23 @@ export function sampleClip(bound: BoundClip, at: { readonly time: number }, out:
     ot[j3 + 2] = t[p0 + 2] * b + t[p1 + 2] * a;
   }
 }
+
+/**
+ * A clip ready to sample for one skeleton with one kernel: what choreographers hold. The JS
+ * one calls {@link sampleClip}; the coordinator hands out a WebAssembly one when its poses
+ * live in a wasm arena. Both write the same values bit for bit.
+ */
+export interface SampledClip {
+  readonly bound: BoundClip;
+  /** Samples at `at.time` seconds into `out`. Allocates: no. */
+  sample(at: { readonly time: number }, out: Pose): void;
+}
+
+/** The JS {@link SampledClip}. */
+export class JsSampledClip implements SampledClip {
+  constructor(readonly bound: BoundClip) {}
+
+  sample(at: { readonly time: number }, out: Pose): void {
+    sampleClip(this.bound, at, out);
+  }
+}

@@ -6,7 +6,7 @@
  * state is plain data (numbers, strings, typed arrays, plain objects and arrays of those)
  * in `state`, so a snapshot can copy it; everything else it holds is derived at bind time.
  */
-import type { ClipLibrary } from '../clip/index.ts';
+import type { ClipLibrary, SampledClip } from '../clip/index.ts';
 import type { Pose } from '../pose/index.ts';
 import type { SkeletonDef } from '../skeleton/index.ts';
 import type { z } from '../zod.ts';
@@ -84,6 +84,12 @@ export interface BindContext {
   readonly id: string;
   /** The index of a pose graph parameter in FrameContext.params, or -1. Bind-time only. */
   paramIndex(name: string): number;
+  /**
+   * The clip called `name`, bound to this skeleton and ready to sample with the
+   * coordinator's kernel (JS or WebAssembly), or undefined. Call when the clip is first
+   * needed (it binds once and caches), never per frame.
+   */
+  clip(name: string): SampledClip | undefined;
 }
 
 /** A running choreographer instance. */

@@ -11,7 +11,7 @@ import {
   blendPoses, blendPosesWasm, createBlendScratch, createPose, smoothParams,
   type BlendScratch, type Pose, type WasmBlendLayout, type WasmPoseArena,
 } from '../pose/index.ts';
-import type { ClipLibrary } from '../clip/index.ts';
+import { JsSampledClip, type ClipLibrary, type SampledClip } from '../clip/index.ts';
 
 import type { SkeletonDef } from '../skeleton/index.ts';
 import { computeShares, createShareState, type CompiledGraph, type ShareState } from '../posegraph/index.ts';
@@ -119,12 +119,15 @@ class PoseCoordinator implements Coordinator {
   private readonly wasmLayouts: (WasmBlendLayout | null)[];
   private readonly blendWeights: Float64Array[];
   private readonly ctx: FrameContext;
+  private readonly clips: ClipLibrary;
+  private readonly sampled = new Map<string, SampledClip>();
 
   constructor(plan: CompiledGraph, options: CoordinatorOptions) {
     const { registry, skeleton, clips, arena } = options;
     this.plan = plan;
     this.skeleton = skeleton;
     this.arena = arena;
+    this.clips = clips;
     for (let s = 0; s < plan.nSlots; s++) {
       const pose = arena ? arena.allocPose(skeleton) : createPose(skeleton);
       pose.has.set(plan.contributions[s]);
@@ -136,7 +139,11 @@ class PoseCoordinator implements Coordinator {
     this.chors = plan.choreographers.map((c) => {
       const type = registry.choreographers.get(c.type);
       if (!type) throw new Error(`[coordinator] unknown choreographer type "${c.type}"`);
-      return type.create(c.params, { skeleton, clips, mask: c.mask, id: c.nodeId, paramIndex: (name) => plan.params.names.indexOf(name) });
+      return type.create(c.params, {
+        skeleton, clips, mask: c.mask, id: c.nodeId,
+        paramIndex: (name) => plan.params.names.indexOf(name),
+        clip: (name) => this.sampledClip(name),
+      });
     });
     this.filters = plan.filters.map((f) => {
       const type = registry.filters.get(f.type);
@@ -171,6 +178,18 @@ class PoseCoordinator implements Coordinator {
     // constant weights (or no parameters at all) never sees a parameter change.
     this.evaluateWeights();
     computeShares(plan, this.weights, this.shares);
+  }
+
+  /** The sampled clip `name` for this coordinator's kernel, made once per name. */
+  private sampledClip(name: string): SampledClip | undefined {
+    let s = this.sampled.get(name);
+    if (s === undefined) {
+      const bound = this.clips.bound(name, this.skeleton);
+      if (!bound) return undefined;
+      s = new JsSampledClip(bound);
+      this.sampled.set(name, s);
+    }
+    return s;
   }
 
   private evaluateWeights(): void {
