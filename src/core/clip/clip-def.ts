@@ -17,6 +17,14 @@ export interface ClipEvent {
   readonly time: number;
 }
 
+/** A phase during which one foot is planted, in seconds from the clip's start. */
+export interface FootContact {
+  readonly foot: 'left' | 'right';
+  readonly start: number;
+  /** May be less than `start` for a looping clip whose contact wraps around the end. */
+  readonly end: number;
+}
+
 /** A clip definition; joints are canonical bone names or skeleton joint names. */
 export interface ClipDef {
   readonly name: string;
@@ -27,8 +35,17 @@ export interface ClipDef {
   readonly t?: Float32Array;
   readonly loop: boolean;
   readonly events?: readonly ClipEvent[];
+  /**
+   * Locomotion metadata: the root's velocity in the character's frame while the clip plays
+   * (m/s; +Z forward, +X the character's left, as the skeleton faces +Z), for an in-place clip.
+   */
+  readonly velocity?: readonly [number, number, number];
   /** Locomotion metadata: ground speed in m/s, when the clip travels. */
   readonly speed?: number;
+  /** Locomotion metadata: turning rate about +Y in rad/s (turn in place). */
+  readonly turnRate?: number;
+  /** Locomotion metadata: when each foot is planted. */
+  readonly footContacts?: readonly FootContact[];
 }
 
 /** Clips by name, as the world hands them to choreographers. */
