@@ -12,9 +12,9 @@ import * as THREE from 'three';
 import { createStandardRegistry } from '../src/choreographers/index.ts';
 import { createClipLibrary } from '../src/core/clip/index.ts';
 import { coordinatorArenaBytes, createCoordinator, type Coordinator, type RootState, type StepClock } from '../src/core/coordinator/index.ts';
-import { createWasmPoseArena } from '../src/core/pose/index.ts';
+import { createWasmPoseArena, wasmClipBytes, type WasmMatrices } from '../src/core/pose/index.ts';
 import { compilePoseGraph, validatePoseGraph, type PoseGraphDef } from '../src/core/posegraph/index.ts';
-import { computeRestInverseBind, computeSkinningMatrices, computeWorldMatrices, createReferenceHumanoid, type SkeletonDef } from '../src/core/skeleton/index.ts';
+import { computeRestInverseBind, createReferenceHumanoid, type SkeletonDef } from '../src/core/skeleton/index.ts';
 import { measureBlendKernels } from './blend-kernel.ts';
 import { makeBenchClip, restClip, toThreeClip } from './blend-clips.ts';
 
@@ -54,14 +54,16 @@ export function createOurs(skeleton: SkeletonDef, clips: ReturnType<typeof makeC
   const plan = compilePoseGraph(v.graph, registry, skeleton);
   const library = createClipLibrary(clips.ours);
   const nj = skeleton.parents.length;
-  const invBind = computeRestInverseBind(skeleton);
-  const scratchM = new Float32Array(16);
-  const chars: { c: Coordinator; world: Float32Array; skin: Float32Array; root: RootState }[] = [];
-  const arena = createWasmPoseArena({ capacityBytes: n * coordinatorArenaBytes(plan) + 65536 });
+  // One arena for every character's poses, the clips and the matrices, as a pose worker has.
+  let bytes = 65536 + n * (coordinatorArenaBytes(plan) + 2 * (16 * 4 * nj + 64));
+  for (const c of clips.ours) bytes += wasmClipBytes(c.nFrames, c.joints.length, c.t !== undefined);
+  const arena = createWasmPoseArena({ capacityBytes: bytes });
+  const wskel = arena.bindSkeleton(skeleton, computeRestInverseBind(skeleton));
+  const chars: { c: Coordinator; world: WasmMatrices; skin: WasmMatrices; root: RootState }[] = [];
   for (let i = 0; i < n; i++) {
     const c = createCoordinator(plan, { registry, skeleton, clips: library, arena });
     for (const id of ['a', 'b', 'c', 'add']) c.send(id, { type: 'play', data: { time: (i * 0.013) % 2 } });
-    chars.push({ c, world: new Float32Array(16 * nj), skin: new Float32Array(16 * nj), root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 } });
+    chars.push({ c, world: arena.allocMatrices(nj), skin: arena.allocMatrices(nj), root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 } });
   }
   const clock: StepClock = { dt: DT, time: 0, frame: 0 };
   const rng = { next: () => 0.5 };
@@ -70,8 +72,7 @@ export function createOurs(skeleton: SkeletonDef, clips: ReturnType<typeof makeC
       for (let i = 0; i < chars.length; i++) {
         const ch = chars[i];
         const pose = ch.c.update(clock, ch.root, rng);
-        computeWorldMatrices(skeleton, pose.t, pose.r, ch.world, scratchM);
-        computeSkinningMatrices(nj, ch.world, invBind, ch.skin);
+        arena.skinningMatrices(wskel, pose, ch.world, ch.skin);
       }
       clock.frame++;
       clock.time += DT;

@@ -9,7 +9,7 @@
  */
 import {
   blendPoses, blendPosesWasm, createBlendScratch, createPose, smoothParams,
-  type BlendScratch, type Pose, type WasmBlendLayout, type WasmPoseArena,
+  WasmSampledClip, type BlendScratch, type Pose, type WasmBlendLayout, type WasmPoseArena,
 } from '../pose/index.ts';
 import { JsSampledClip, type ClipLibrary, type SampledClip } from '../clip/index.ts';
 
@@ -186,7 +186,7 @@ class PoseCoordinator implements Coordinator {
     if (s === undefined) {
       const bound = this.clips.bound(name, this.skeleton);
       if (!bound) return undefined;
-      s = new JsSampledClip(bound);
+      s = this.arena ? new WasmSampledClip(bound, this.arena) : new JsSampledClip(bound);
       this.sampled.set(name, s);
     }
     return s;

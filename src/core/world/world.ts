@@ -7,7 +7,7 @@
 import type { ClipLibrary } from '../clip/index.ts';
 import { coordinatorArenaBytes, createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState, type StepClock } from '../coordinator/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
-import { createWasmPoseArena, isWasmSimdSupported, type Pose } from '../pose/index.ts';
+import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
 import { skeletonForType, validateScene, type SceneDef } from '../scene/index.ts';
 import { computeWorldTransforms, type SkeletonDef } from '../skeleton/index.ts';
 import { createPoseHasher } from './pose-hash.ts';
@@ -100,8 +100,14 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
   }));
   const sorted = [...scene.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
   const poseKernel = env.poseKernel ?? (isWasmSimdSupported() ? 'wasm' : 'js');
+  // The arena holds every pose slot and every clip the characters may bind (once per clip
+  // and skeleton), so it is sized for all of them up front: it never grows.
   let arenaBytes = 65536;
   for (const c of sorted) arenaBytes += coordinatorArenaBytes(types.get(c.type)?.plan ?? unknownType(c.type));
+  for (const name of env.clips.names()) {
+    const clip = env.clips.get(name);
+    if (clip) arenaBytes += types.size * wasmClipBytes(clip.nFrames, clip.joints.length, clip.t !== undefined);
+  }
   const arena = poseKernel === 'wasm' ? createWasmPoseArena({ capacityBytes: arenaBytes }) : undefined;
   const characters: WorldCharacter[] = sorted
     .map((c) => {

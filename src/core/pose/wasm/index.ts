@@ -1,4 +1,6 @@
-/** The WebAssembly SIMD blend kernel and the pose arena it reads (see wasm-pose-arena.ts). */
+/** The WebAssembly SIMD pose kernels and the pose arena they read (see wasm-pose-arena.ts). */
 export * from './wasm-pose-arena.ts';
 export * from './blend-poses-wasm.ts';
+export type { WasmClip, WasmMatrices, WasmSkeleton } from './wasm-clip-skin.ts';
 export { BLEND_WASM_BYTE_LENGTH, blendWasmBytes, decodeBase64 } from './blend-wasm-bytes.ts';
+export * from './wasm-sampled-clip.ts';

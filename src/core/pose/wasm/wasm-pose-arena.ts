@@ -1,13 +1,18 @@
 /**
- * A pose arena in WebAssembly memory, and the SIMD kernel for the linear pass of the blend
- * (blend.wat). The kernel can only read poses that live in its memory, so poses that go
- * through it are allocated here; they are ordinary {@link Pose} objects (typed-array views),
- * usable by every JS function that takes a Pose.
+ * A pose arena in WebAssembly memory, and the SIMD kernels over it (blend.wat): the linear
+ * pass of the blend, clip sampling, and world plus skinning matrices. The kernels can only
+ * read poses that live in their memory, so poses that go through them are allocated here;
+ * they are ordinary {@link Pose} objects (typed-array views), usable by every JS function
+ * that takes a Pose. Clips and skeletons are copied in once by `bindClip` / `bindSkeleton`
+ * (wasm-clip-skin.ts has their encodings).
  *
  * Memory layout (one WebAssembly.Memory, imported by the module):
- *   [0, 4096)                   per-call input table: 256 slots of 16 bytes
- *                               (i32 r byte offset, i32 t byte offset, f64 weight)
- *   [4096, 4096 + capacity)     bump-allocated, never freed: poses and bound layouts
+ *   [0, 4096)                   per-call table, written just before each call: 256 blend
+ *                               input slots of 16 bytes (i32 r byte offset, i32 t byte
+ *                               offset, f64 weight); or a clip sample's f64 a, f64 b, i32 k0,
+ *                               i32 k1; the skin kernel keeps its store table at [256, 512)
+ *   [4096, 4096 + capacity)     bump-allocated, never freed: poses, bound layouts, clips,
+ *                               skeletons and matrix buffers
  *   per pose, 16-byte aligned:  r f32[4n] | t f32[3n + 1] | channels f32[c] | has u8[n] |
  *                               hasChannel u8[c], padded to 16 bytes
  * The memory's initial size equals its maximum and it never grows: growing a memory
@@ -15,10 +20,15 @@
  * The extra float after t lets the kernel load a joint's translation as one v128 at the last
  * joint without reading past the pose (the fourth lane is never used).
  */
+import type { BoundClip, ClipDef } from '../../clip/index.ts';
 import type { SkeletonDef } from '../../skeleton/index.ts';
 import type { BlendLayout } from '../blend.ts';
 import { createPose, type Pose } from '../pose.ts';
 import { blendWasmBytes } from './blend-wasm-bytes.ts';
+import {
+  encodeClip, encodeClipData, encodeMatrices, encodeSkeleton,
+  type ClipData, type WasmClip, type WasmMatrices, type WasmSkeleton,
+} from './wasm-clip-skin.ts';
 
 /** Bytes of the per-call input table at address 0. */
 const TABLE_BYTES = 4096;
@@ -41,8 +51,11 @@ export function isWasmSimdSupported(): boolean {
 /** Options for {@link createWasmPoseArena}. */
 export interface WasmPoseArenaOptions {
   /**
-   * Bytes for poses and bound layouts, fixed for the arena's life. A 32-joint pose with no
-   * channels takes 944 bytes; a layout 16 + 32 * (12 + owners rounded up to 4) at most.
+   * Bytes for poses, bound layouts, clips, skeletons and matrices, fixed for the arena's
+   * life. A 32-joint pose with no channels takes 944 bytes; a layout 16 + 32 * (12 + owners
+   * rounded up to 4) at most; a clip's keys 28 * nFrames * joints + 4 (once per ClipDef)
+   * plus 16 + 8 * targets per BoundClip; a skeleton 208 per joint pair (17 pairs for the
+   * reference humanoid) plus 16; a matrix buffer 64 per joint. All rounded up to 16.
    */
   capacityBytes: number;
 }
@@ -74,13 +87,13 @@ export interface WasmPose extends Pose {
   readonly arenaKey: object;
 }
 
-/** Poses in WebAssembly memory and the SIMD linear blend over them. Call `dispose()` when done. */
+/** Poses in WebAssembly memory and the SIMD kernels over them. Call `dispose()` when done. */
 export interface WasmPoseArena {
   /** The arena's memory (fixed size; never grows). */
   readonly memory: WebAssembly.Memory;
-  /** Bytes available for poses and layouts, as asked for. */
+  /** Bytes available for poses, layouts, clips, skeletons and matrices, as asked for. */
   readonly capacityBytes: number;
-  /** Bytes taken so far by poses and layouts, alignment included. */
+  /** Bytes taken so far by everything allocated or bound here, alignment included. */
   readonly usedBytes: number;
   readonly isDisposed: boolean;
   /**
@@ -104,12 +117,45 @@ export interface WasmPoseArena {
   blendLinear(
     out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, refValid: boolean,
   ): void;
+  /**
+   * Copies `bound`'s targets into this arena, and its clip's keys (`clip.r`, `clip.t`) when
+   * no other BoundClip of the same ClipDef brought them in: a snapshot, so later edits to the
+   * clip's arrays are not seen. Cached per BoundClip object: binding it again returns the
+   * same WasmClip and takes no bytes. Bind-time. Throws `[pose] wasm arena full` when it
+   * does not fit, and on a clip with no frames or too few keys.
+   */
+  bindClip(bound: BoundClip): WasmClip;
+  /**
+   * `sampleClip(wclip.bound, at, out)` (src/core/clip/sample.ts) by the wasm kernel, bit for
+   * bit: writes `out.r` and, when the clip has translations, `out.t` of the clip's target
+   * joints. `out` must be a pose of this arena with at least `wclip.minJoints` joints
+   * (checked). The time comes in an object so no double is boxed. Allocates: no.
+   */
+  sampleClip(wclip: WasmClip, at: { readonly time: number }, out: Pose): void;
+  /**
+   * Copies `skeleton`'s parents and `inverseBind` (16 floats per joint, a snapshot) into this
+   * arena. Cached per (skeleton, inverseBind) pair of objects. Bind-time. Throws `[pose] wasm
+   * arena full` when it does not fit.
+   */
+  bindSkeleton(skeleton: SkeletonDef, inverseBind: Float32Array): WasmSkeleton;
+  /** A zeroed buffer of `nJoints` matrices (16 floats each) in this arena. Bind-time. */
+  allocMatrices(nJoints: number): WasmMatrices;
+  /**
+   * Writes into `world` what `computeWorldMatrices(skeleton, pose.t, pose.r, world.m,
+   * scratch)` with a Float32Array scratch writes, and into `skin` what
+   * `computeSkinningMatrices(n, world.m, inverseBind, skin.m)` then writes, bit for bit.
+   * `pose` must be a pose of this arena and `world`, `skin` two different buffers of it,
+   * each with at least the skeleton's joints (checked). Allocates: no.
+   */
+  skinningMatrices(wskel: WasmSkeleton, pose: Pose, world: WasmMatrices, skin: WasmMatrices): void;
   /** Drops the arena; its poses must not be used with it afterwards. Safe to call twice. */
   dispose(): void;
 }
 
 interface KernelExports {
   blendLinear(outR: number, outT: number, layout: number, refValid: number): void;
+  sampleClip(clip: number, outR: number, outT: number): void;
+  skin(skeleton: number, r: number, t: number, world: number, skin: number): void;
 }
 
 /**
@@ -136,11 +182,15 @@ class Arena implements WasmPoseArena {
   isDisposed = false;
   private top = TABLE_BYTES;
   private readonly limit: number;
-  private readonly buffer: ArrayBuffer;
+  /** The memory's buffer (it never detaches); the encoders write through it. */
+  readonly buffer: ArrayBuffer;
   private readonly i32: Int32Array;
   private readonly f64: Float64Array;
   private readonly kernel: KernelExports;
   private readonly key: object = {};
+  private readonly clips = new WeakMap<BoundClip, WasmClip>();
+  private readonly clipData = new WeakMap<ClipDef, ClipData>();
+  private readonly skeletons = new WeakMap<SkeletonDef, WeakMap<Float32Array, WasmSkeleton>>();
 
   constructor(capacityBytes: number) {
     this.capacityBytes = capacityBytes;
@@ -235,6 +285,84 @@ class Arena implements WasmPoseArena {
     this.kernel.blendLinear(o.rByteOffset, o.tByteOffset, wl.byteOffset, refValid ? 1 : 0);
   }
 
+  bindClip(bound: BoundClip): WasmClip {
+    this.checkLive();
+    let wc = this.clips.get(bound);
+    if (wc !== undefined) return wc;
+    const top = this.top;
+    let data = this.clipData.get(bound.clip);
+    const fresh = data === undefined;
+    data ??= encodeClipData(this, bound.clip);
+    try {
+      wc = encodeClip(this, bound, data, this.key);
+    } catch (err) {
+      if (fresh) this.top = top; // the keys were just allocated and nothing else refers to them
+      throw err;
+    }
+    if (fresh) this.clipData.set(bound.clip, data);
+    this.clips.set(bound, wc);
+    return wc;
+  }
+
+  sampleClip(wclip: WasmClip, at: { readonly time: number }, out: Pose): void {
+    if (this.isDisposed) throw new Error('[pose] wasm arena is disposed');
+    const o = out as WasmPose;
+    if (wclip.arenaKey !== this.key) throw new Error('[pose] clip was bound by another arena');
+    if (o.arenaKey !== this.key || o.nJoints < wclip.minJoints) {
+      throw new Error('[pose] clip sample output is not a pose of this arena with the clip\'s joints');
+    }
+    // sampleClip's frame arithmetic, verbatim
+    const nf = wclip.nFrames;
+    let f = at.time * wclip.fps;
+    if (wclip.loop && nf > 1) {
+      const span = nf - 1;
+      f = f - Math.floor(f / span) * span;
+    } else if (f < 0) f = 0;
+    else if (f > nf - 1) f = nf - 1;
+    let k0 = Math.floor(f);
+    if (k0 >= nf - 1) k0 = nf > 1 ? nf - 2 : 0;
+    let k1 = nf > 1 ? k0 + 1 : 0;
+    let a = nf > 1 ? f - k0 : 0;
+    let b = 1 - a;
+    if (!(k0 >= 0)) {
+      // a NaN or wrapped-negative frame: JS reads undefined keys, which makes every value NaN
+      k0 = 0; k1 = 0; a = Number.NaN; b = Number.NaN;
+    }
+    const f64 = this.f64, i32 = this.i32;
+    f64[0] = a; f64[1] = b; i32[4] = k0; i32[5] = k1;
+    this.kernel.sampleClip(wclip.byteOffset, o.rByteOffset, o.tByteOffset);
+  }
+
+  bindSkeleton(skeleton: SkeletonDef, inverseBind: Float32Array): WasmSkeleton {
+    this.checkLive();
+    let perSkeleton = this.skeletons.get(skeleton);
+    let ws = perSkeleton?.get(inverseBind);
+    if (ws !== undefined) return ws;
+    ws = encodeSkeleton(this, skeleton, inverseBind, this.key);
+    if (perSkeleton === undefined) {
+      perSkeleton = new WeakMap();
+      this.skeletons.set(skeleton, perSkeleton);
+    }
+    perSkeleton.set(inverseBind, ws);
+    return ws;
+  }
+
+  allocMatrices(nJoints: number): WasmMatrices {
+    this.checkLive();
+    return encodeMatrices(this, nJoints, this.key);
+  }
+
+  skinningMatrices(wskel: WasmSkeleton, pose: Pose, world: WasmMatrices, skin: WasmMatrices): void {
+    if (this.isDisposed) throw new Error('[pose] wasm arena is disposed');
+    const key = this.key, n = wskel.nJoints, p = pose as WasmPose;
+    if (wskel.arenaKey !== key) throw new Error('[pose] skeleton was bound by another arena');
+    if (p.arenaKey !== key || p.nJoints < n) throw new Error('[pose] skinning pose is not a pose of this arena with the skeleton\'s joints');
+    if (world.arenaKey !== key || skin.arenaKey !== key || world.nJoints < n || skin.nJoints < n || world === skin) {
+      throw new Error('[pose] world and skin must be two matrix buffers of this arena with the skeleton\'s joints');
+    }
+    this.kernel.skin(wskel.byteOffset, p.rByteOffset, p.tByteOffset, world.byteOffset, skin.byteOffset);
+  }
+
   dispose(): void {
     this.isDisposed = true;
   }
@@ -244,7 +372,7 @@ class Arena implements WasmPoseArena {
   }
 
   /** Reserves `bytes` (rounded up to 16) and returns their 16-byte aligned offset. */
-  private alloc(bytes: number): number {
+  alloc(bytes: number): number {
     const size = (bytes + 15) & ~15;
     if (this.top + size > this.limit) {
       throw new Error(
