@@ -55,15 +55,18 @@ export function createOurs(skeleton: SkeletonDef, clips: ReturnType<typeof makeC
   const library = createClipLibrary(clips.ours);
   const nj = skeleton.parents.length;
   // One arena for every character's poses, the clips and the matrices, as a pose worker has.
-  let bytes = 65536 + n * (coordinatorArenaBytes(plan) + 2 * (16 * 4 * nj + 64));
+  let bytes = 65536 + (n + 1) * (coordinatorArenaBytes(plan) + 16 * 4 * nj + 64);
   for (const c of clips.ours) bytes += wasmClipBytes(c.nFrames, c.joints.length, c.t !== undefined);
   const arena = createWasmPoseArena({ capacityBytes: bytes });
   const wskel = arena.bindSkeleton(skeleton, computeRestInverseBind(skeleton));
-  const chars: { c: Coordinator; world: WasmMatrices; skin: WasmMatrices; root: RootState }[] = [];
+  // World matrices are scratch for the skinning pass (what a renderer uploads is the skinning
+  // matrices), so all characters share one buffer, as a pose worker does.
+  const world = arena.allocMatrices(nj);
+  const chars: { c: Coordinator; skin: WasmMatrices; root: RootState }[] = [];
   for (let i = 0; i < n; i++) {
     const c = createCoordinator(plan, { registry, skeleton, clips: library, arena });
     for (const id of ['a', 'b', 'c', 'add']) c.send(id, { type: 'play', data: { time: (i * 0.013) % 2 } });
-    chars.push({ c, world: arena.allocMatrices(nj), skin: arena.allocMatrices(nj), root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 } });
+    chars.push({ c, skin: arena.allocMatrices(nj), root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 } });
   }
   const clock: StepClock = { dt: DT, time: 0, frame: 0 };
   const rng = { next: () => 0.5 };
@@ -72,7 +75,7 @@ export function createOurs(skeleton: SkeletonDef, clips: ReturnType<typeof makeC
       for (let i = 0; i < chars.length; i++) {
         const ch = chars[i];
         const pose = ch.c.update(clock, ch.root, rng);
-        arena.skinningMatrices(wskel, pose, ch.world, ch.skin);
+        arena.skinningMatrices(wskel, pose, world, ch.skin);
       }
       clock.frame++;
       clock.time += DT;
