@@ -9,7 +9,7 @@
  */
 import {
   blendPoses, blendPosesWasm, createBlendScratch, createPose, smoothParams,
-  WasmSampledClip, type BlendScratch, type Pose, type WasmBlendLayout, type WasmPoseArena,
+  WasmSampledClip, wasmRestBytes, type BlendScratch, type Pose, type WasmBlendLayout, type WasmPoseArena,
 } from '../pose/index.ts';
 import { JsSampledClip, type ClipLibrary, type SampledClip } from '../clip/index.ts';
 
@@ -39,7 +39,7 @@ export function coordinatorArenaBytes(plan: CompiledGraph): number {
   const pose = 32 * n + 64;
   let layouts = 0;
   for (const b of plan.blends) layouts += 64 + n * (16 + 4 * (b.inputSlots.length + 3));
-  return (plan.nSlots + 1) * pose + layouts;
+  return (plan.nSlots + 1) * pose + layouts + wasmRestBytes(n);
 }
 
 /** Plain-data snapshot of a coordinator: parameters, choreographer/filter/probe state, shadows. */
@@ -165,7 +165,7 @@ class PoseCoordinator implements Coordinator {
     this.shares = createShareState(plan);
     this.scratch = createBlendScratch(plan.nJoints);
     this.blendInputs = plan.blends.map((b) => Array.from(b.inputSlots, (s) => this.slots[s]));
-    this.wasmLayouts = plan.blends.map((b) => (arena ? arena.bindLayout(b.layout) : null));
+    this.wasmLayouts = plan.blends.map((b) => (arena ? arena.bindLayout(b.layout, skeleton) : null));
     const weights = this.weights;
     this.blendWeights = plan.blends.map((b) => weights.subarray(b.weightBase, b.weightBase + b.inputSlots.length));
     this.ctx = {

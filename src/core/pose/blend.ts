@@ -163,8 +163,32 @@ export function blendPostLinear(
   out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, layout: BlendLayout,
   scratch: BlendScratch, rest: SkeletonDef,
 ): void {
+  blendAccurateAndChannels(out, inputs, weights, layout, scratch);
+  blendAdditiveInputs(out, inputs, weights, layout, scratch, rest);
+}
+
+/**
+ * The first steps of {@link blendPostLinear}: the accurate mode's Gauss-Newton steps (when
+ * `layout.accurateSteps` > 0), then the scalar channels. What the WebAssembly blend runs in JS
+ * between its linear and additive kernels. Writes `out.r` (union joints), `out.channels` and
+ * `out.hasChannel`. Allocates: no.
+ */
+export function blendAccurateAndChannels(
+  out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, layout: BlendLayout, scratch: BlendScratch,
+): void {
   if (layout.accurateSteps > 0) karcherRefine(out, inputs, weights, layout, scratch);
   blendChannels(out, inputs, weights, layout);
+}
+
+/**
+ * The last step of {@link blendPostLinear}: joints only additive inputs own reset to rest,
+ * then each additive input with a weight > 0 applied on top, in input order (the part the
+ * WebAssembly additive kernel replaces, see wasm/additive.wat). Allocates: no.
+ */
+function blendAdditiveInputs(
+  out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, layout: BlendLayout,
+  scratch: BlendScratch, rest: SkeletonDef,
+): void {
   // Joints only additive inputs own start from rest each call; else the layer compounds.
   for (let i = 0; i < layout.nInputs; i++) {
     if (layout.additive[i] === 1) restUnowned(out, layout.lists[i], layout.firstOwner, rest);

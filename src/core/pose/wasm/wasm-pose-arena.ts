@@ -1,18 +1,22 @@
 /**
- * A pose arena in WebAssembly memory, and the SIMD kernels over it (blend.wat): the linear
- * pass of the blend, clip sampling, and world plus skinning matrices. The kernels can only
- * read poses that live in their memory, so poses that go through them are allocated here;
- * they are ordinary {@link Pose} objects (typed-array views), usable by every JS function
- * that takes a Pose. Clips and skeletons are copied in once by `bindClip` / `bindSkeleton`
- * (wasm-clip-skin.ts has their encodings).
+ * A pose arena in WebAssembly memory, and the SIMD kernels over it: the linear pass of the
+ * blend, clip sampling, and world plus skinning matrices (blend.wat), and the blend's additive
+ * pass (additive.wat, a second module over the same memory: each module must stay under 4 KB).
+ * The kernels can only read poses that live in their memory, so poses that go through them
+ * are allocated here; they are ordinary {@link Pose} objects (typed-array views), usable by
+ * every JS function that takes a Pose. Layouts, rest poses, clips and skeletons are copied in
+ * once by `bindLayout` / `bindClip` / `bindSkeleton` (wasm-blend-layout.ts and
+ * wasm-clip-skin.ts have their encodings).
  *
  * Memory layout (one WebAssembly.Memory, imported by the module):
  *   [0, 4096)                   per-call table, written just before each call: 256 blend
  *                               input slots of 16 bytes (i32 r byte offset, i32 t byte
- *                               offset, f64 weight); or a clip sample's f64 a, f64 b, i32 k0,
- *                               i32 k1; the skin kernel keeps its store table at [256, 512)
- *   [4096, 4096 + capacity)     bump-allocated, never freed: poses, bound layouts, clips,
- *                               skeletons and matrix buffers
+ *                               offset, f64 weight: the linear pass's for the non-additive
+ *                               inputs, the additive pass's for the others); or a clip
+ *                               sample's f64 a, f64 b, i32 k0, i32 k1; the skin kernel keeps
+ *                               its store table at [256, 512)
+ *   [4096, 4096 + capacity)     bump-allocated, never freed: poses, bound layouts, rest
+ *                               poses, clips, skeletons and matrix buffers
  *   per pose, 16-byte aligned:  r f32[4n] | t f32[3n + 1] | channels f32[c] | has u8[n] |
  *                               hasChannel u8[c], padded to 16 bytes
  * The memory's initial size equals its maximum and it never grows: growing a memory
@@ -24,7 +28,11 @@ import type { BoundClip, ClipDef } from '../../clip/index.ts';
 import type { SkeletonDef } from '../../skeleton/index.ts';
 import type { BlendLayout } from '../blend.ts';
 import { createPose, type Pose } from '../pose.ts';
+import { additiveWasmBytes } from './additive-wasm-bytes.ts';
 import { blendWasmBytes } from './blend-wasm-bytes.ts';
+import {
+  encodeLayout, encodeRest, type BoundLayout, type WasmBlendLayout, type WasmRest,
+} from './wasm-blend-layout.ts';
 import {
   encodeClip, encodeClipData, encodeMatrices, encodeSkeleton,
   type ClipData, type WasmClip, type WasmMatrices, type WasmSkeleton,
@@ -32,8 +40,7 @@ import {
 
 /** Bytes of the per-call input table at address 0. */
 const TABLE_BYTES = 4096;
-/** Most inputs a blend may have here: owner indices are stored as bytes. */
-export const WASM_BLEND_MAX_INPUTS = 256;
+export { WASM_BLEND_MAX_INPUTS, wasmRestBytes, type WasmBlendLayout } from './wasm-blend-layout.ts';
 const PAGE_BYTES = 65536;
 /** Largest memory wasm32 engines reliably give: 2 GiB. */
 const MAX_MEMORY_BYTES = 2 ** 31;
@@ -51,26 +58,16 @@ export function isWasmSimdSupported(): boolean {
 /** Options for {@link createWasmPoseArena}. */
 export interface WasmPoseArenaOptions {
   /**
-   * Bytes for poses, bound layouts, clips, skeletons and matrices, fixed for the arena's
-   * life. A 32-joint pose with no channels takes 944 bytes; a layout 16 + 32 * (12 + owners
-   * rounded up to 4) at most; a clip's keys 28 * nFrames * joints + 4 (once per ClipDef)
-   * plus 16 + 8 * targets per BoundClip; a skeleton 208 per joint pair (17 pairs for the
-   * reference humanoid) plus 16; a matrix buffer 64 per joint. All rounded up to 16.
+   * Bytes for poses, bound layouts, rest poses, clips, skeletons and matrices, fixed for the
+   * arena's life. A 32-joint pose with no channels takes 944 bytes; a layout 16 + 32 * (12 +
+   * owners rounded up to 4) at most, and with additive inputs 16 more, 4 per joint only
+   * they own, and per additive input 8 + 8 per pair of its joints; a rest pose (once per
+   * skeleton with additive blends) 28 per joint plus 4 ({@link wasmRestBytes}); a clip's keys
+   * 28 * nFrames * joints + 4 (once per ClipDef) plus 16 + 8 * targets per BoundClip; a
+   * skeleton 208 per joint pair (17 pairs for the reference humanoid) plus 16; a matrix
+   * buffer 64 per joint. All rounded up to 16.
    */
   capacityBytes: number;
-}
-
-/** A blend layout copied into an arena's memory by {@link WasmPoseArena.bindLayout}. */
-export interface WasmBlendLayout {
-  /** The layout it was bound from. */
-  readonly layout: BlendLayout;
-  /** Where the encoded layout starts in the arena's memory (see blend.wat). */
-  readonly byteOffset: number;
-  readonly byteLength: number;
-  readonly nJoints: number;
-  readonly nInputs: number;
-  /** Identifies the arena that bound it. */
-  readonly arenaKey: object;
 }
 
 /**
@@ -103,10 +100,14 @@ export interface WasmPoseArena {
   allocPose(skeleton: SkeletonDef, nChannels?: number): WasmPose;
   /**
    * Copies `layout`'s contributions into this arena once: per union joint, its non-additive
-   * owners in input order (the first is the layout's first owner). Bind-time. Throws
-   * `[pose] wasm arena full` when it does not fit.
+   * owners in input order (the first is the layout's first owner); per additive input, its
+   * joints; the joints only additive inputs own. With `rest` (and additive inputs), also
+   * binds that skeleton's rest pose for the additive pass (a snapshot, once per skeleton per
+   * arena: 28 bytes per joint plus 4, rounded up to 16); without, `blendAdditive` binds it on
+   * its first call. Bind-time. Throws `[pose] wasm arena full` when it does not fit (and then
+   * takes nothing).
    */
-  bindLayout(layout: BlendLayout): WasmBlendLayout;
+  bindLayout(layout: BlendLayout, rest?: SkeletonDef): WasmBlendLayout;
   /**
    * The linear pass of `blendPoses` over the union joints of `wl`: writes `out.t` and
    * `out.r` exactly as blendPoses' linear average (before its accurate mode, channels and
@@ -116,6 +117,18 @@ export interface WasmPoseArena {
    */
   blendLinear(
     out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, refValid: boolean,
+  ): void;
+  /**
+   * The additive pass of `blendPoses` (the last step of `blendPostLinear`), bit for bit: the
+   * joints only additive inputs own reset to `rest`'s rest pose, then each additive input with
+   * a weight > 0 applied on top, in input order. Writes `out.t` and `out.r` of the additive
+   * inputs' joints. `out` and every additive input must be poses of this arena with the
+   * layout's joint count (checked); `rest` must have at least the layout's joints. Does
+   * nothing when the layout has no additive inputs. Allocates: no, except on the first call
+   * with a `rest` that this arena has not bound yet (then as `bindLayout` with `rest`).
+   */
+  blendAdditive(
+    out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, rest: SkeletonDef,
   ): void;
   /**
    * Copies `bound`'s targets into this arena, and its clip's keys (`clip.r`, `clip.t`) when
@@ -158,8 +171,12 @@ interface KernelExports {
   skin(skeleton: number, r: number, t: number, world: number, skin: number): void;
 }
 
+interface AdditiveExports {
+  additive(outR: number, outT: number, layout: number, restR: number, restT: number): void;
+}
+
 /**
- * Creates an arena of `capacityBytes`, compiling the kernel synchronously (the module is
+ * Creates an arena of `capacityBytes`, compiling the two kernel modules synchronously (each is
  * under 4 KB, so this is allowed on a browser's main thread too). Throws when the engine has
  * no WebAssembly SIMD: check {@link isWasmSimdSupported} first and fall back to blendPoses.
  * Bind-time: allocates.
@@ -187,10 +204,12 @@ class Arena implements WasmPoseArena {
   private readonly i32: Int32Array;
   private readonly f64: Float64Array;
   private readonly kernel: KernelExports;
+  private readonly additiveKernel: AdditiveExports;
   private readonly key: object = {};
   private readonly clips = new WeakMap<BoundClip, WasmClip>();
   private readonly clipData = new WeakMap<ClipDef, ClipData>();
   private readonly skeletons = new WeakMap<SkeletonDef, WeakMap<Float32Array, WasmSkeleton>>();
+  private readonly rests = new WeakMap<SkeletonDef, WasmRest>();
 
   constructor(capacityBytes: number) {
     this.capacityBytes = capacityBytes;
@@ -200,6 +219,8 @@ class Arena implements WasmPoseArena {
     const module = new WebAssembly.Module(blendWasmBytes());
     const instance = new WebAssembly.Instance(module, { env: { memory: this.memory } });
     this.kernel = instance.exports as unknown as KernelExports;
+    const additive = new WebAssembly.Instance(new WebAssembly.Module(additiveWasmBytes()), { env: { memory: this.memory } });
+    this.additiveKernel = additive.exports as unknown as AdditiveExports;
     this.buffer = this.memory.buffer;
     this.i32 = new Int32Array(this.buffer, 0, TABLE_BYTES >> 2);
     this.f64 = new Float64Array(this.buffer, 0, TABLE_BYTES >> 3);
@@ -231,33 +252,22 @@ class Arena implements WasmPoseArena {
     };
   }
 
-  bindLayout(layout: BlendLayout): WasmBlendLayout {
+  bindLayout(layout: BlendLayout, rest?: SkeletonDef): WasmBlendLayout {
     this.checkLive();
-    const nIn = layout.nInputs, nJ = layout.nJoints, union = layout.union;
-    if (nIn > WASM_BLEND_MAX_INPUTS) throw new Error(`[pose] a wasm blend takes at most ${WASM_BLEND_MAX_INPUTS} inputs`);
-    const owners: number[][] = [];
-    for (let j = 0; j < nJ; j++) owners.push([]);
-    for (let i = 0; i < nIn; i++) {
-      if (layout.additive[i] === 1) continue;
-      const list = layout.lists[i];
-      for (let k = 0; k < list.length; k++) owners[list[k]].push(i);
+    if (rest !== undefined && rest.parents.length < layout.nJoints) {
+      throw new Error(`[pose] rest skeleton has ${rest.parents.length} joints, the blend layout ${layout.nJoints}`);
     }
-    let size = 16;
-    for (let k = 0; k < union.length; k++) size += 12 + ((owners[union[k]].length + 3) & ~3);
-    const base = this.alloc(size);
-    const view = new DataView(this.buffer, base, size);
-    view.setInt32(0, union.length, true);
-    let p = 16;
-    for (let k = 0; k < union.length; k++) {
-      const j = union[k], own = owners[j];
-      if (own.length === 0 || own[0] !== layout.firstOwner[j]) throw new Error('[pose] blend layout is inconsistent');
-      view.setInt32(p, 12 * j, true);
-      view.setInt32(p + 4, 16 * j, true);
-      view.setInt32(p + 8, own.length, true);
-      for (let m = 0; m < own.length; m++) view.setUint8(p + 12 + m, own[m]);
-      p += 12 + ((own.length + 3) & ~3);
+    const top = this.top;
+    const wl = encodeLayout(this, layout, this.key);
+    if (rest !== undefined && wl.additiveInputs.length > 0) {
+      try {
+        this.bindRest(wl, rest);
+      } catch (err) {
+        this.top = top; // the layout was just allocated and nothing else refers to it
+        throw err;
+      }
     }
-    return { layout, byteOffset: base, byteLength: size, nJoints: nJ, nInputs: nIn, arenaKey: this.key };
+    return wl;
   }
 
   blendLinear(
@@ -283,6 +293,37 @@ class Arena implements WasmPoseArena {
       f64[2 * i + 1] = w > 0 && w !== Infinity ? w : 0;
     }
     this.kernel.blendLinear(o.rByteOffset, o.tByteOffset, wl.byteOffset, refValid ? 1 : 0);
+  }
+
+  blendAdditive(
+    out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, rest: SkeletonDef,
+  ): void {
+    if (this.isDisposed) throw new Error('[pose] wasm arena is disposed');
+    if (wl.arenaKey !== this.key) throw new Error('[pose] blend layout was bound by another arena');
+    const bl = wl as BoundLayout, idx = bl.additiveInputs, nAdd = idx.length;
+    if (nAdd === 0) return;
+    if (bl.rest !== rest) this.bindRest(bl, rest);
+    const key = this.key, nJ = bl.nJoints;
+    const o = out as WasmPose;
+    if (o.arenaKey !== key || o.nJoints !== nJ) {
+      throw new Error('[pose] blend output is not a pose of this arena with the layout\'s joints');
+    }
+    const i32 = this.i32, f64 = this.f64;
+    for (let k = 0; k < nAdd; k++) {
+      const i = idx[k];
+      const p = inputs[i] as WasmPose;
+      if (p.arenaKey !== key || p.nJoints !== nJ) {
+        throw new Error(`[pose] blend input ${i} is not a pose of this arena with the layout's joints`);
+      }
+      // blendPostLinear's weight: skipped unless > 0 (NaN too), capped at 1
+      const w = weights[i];
+      i32[4 * i] = p.rByteOffset;
+      i32[4 * i + 1] = p.tByteOffset;
+      f64[2 * i + 1] = w > 0 ? (w > 1 ? 1 : w) : 0;
+    }
+    this.additiveKernel.additive(
+      o.rByteOffset, o.tByteOffset, bl.additiveByteOffset, bl.restRByteOffset, bl.restTByteOffset,
+    );
   }
 
   bindClip(bound: BoundClip): WasmClip {
@@ -365,6 +406,16 @@ class Arena implements WasmPoseArena {
 
   dispose(): void {
     this.isDisposed = true;
+  }
+
+  /** Points `wl`'s additive pass at `skeleton`'s rest pose, copied in once per skeleton. */
+  private bindRest(wl: BoundLayout, skeleton: SkeletonDef): void {
+    let rest = this.rests.get(skeleton);
+    if (rest === undefined) {
+      rest = encodeRest(this, skeleton);
+      this.rests.set(skeleton, rest);
+    }
+    wl.setRest(skeleton, rest);
   }
 
   private checkLive(): void {
