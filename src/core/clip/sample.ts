@@ -35,18 +35,25 @@ export function bindClip(clip: ClipDef, skeleton: SkeletonDef): BoundClip {
   return { clip, targets, mask, missing, duration: clip.nFrames > 1 ? (clip.nFrames - 1) / clip.fps : 0 };
 }
 
+/** The two samples around a time and their weights: value = key k0 * b + key k1 * a. */
+export interface ClipKeys {
+  k0: number;
+  k1: number;
+  a: number;
+  b: number;
+}
+
+const SCRATCH_KEYS: ClipKeys = { k0: 0, k1: 0, a: 0, b: 1 };
+
 /**
- * Samples `bound` at `at.time` seconds into `out` (only its joints), interpolating linearly
- * between the two nearest samples (translations lerped, rotations nlerped along the shorter
- * arc). Looping clips wrap; others clamp. The time comes in an object (a player's state, a
- * clock) so that no double is boxed across the call. Allocates: no.
+ * Which two samples of a clip to interpolate at `time` seconds, and by how much: looping
+ * clips wrap over (nFrames - 1) / fps, others clamp to their ends. Writes and returns `out`
+ * (a NaN time gives NaN keys). Every sampler (JS and wasm) uses this one rule. Allocates: no.
  */
-export function sampleClip(bound: BoundClip, at: { readonly time: number }, out: Pose): void {
-  const clip = bound.clip;
-  const time = at.time;
+export function clipKeysAt(
+  clip: { readonly nFrames: number; readonly fps: number; readonly loop: boolean }, time: number, out: ClipKeys,
+): ClipKeys {
   const nf = clip.nFrames;
-  const nj = clip.joints.length;
-  const targets = bound.targets;
   let f = time * clip.fps;
   if (clip.loop && nf > 1) {
     const span = nf - 1;
@@ -55,9 +62,25 @@ export function sampleClip(bound: BoundClip, at: { readonly time: number }, out:
   else if (f > nf - 1) f = nf - 1;
   let k0 = Math.floor(f);
   if (k0 >= nf - 1) k0 = nf > 1 ? nf - 2 : 0;
-  const k1 = nf > 1 ? k0 + 1 : 0;
-  const a = nf > 1 ? f - k0 : 0;
-  const b = 1 - a;
+  out.k0 = k0;
+  out.k1 = nf > 1 ? k0 + 1 : 0;
+  out.a = nf > 1 ? f - k0 : 0;
+  out.b = 1 - out.a;
+  return out;
+}
+
+/**
+ * Samples `bound` at `at.time` seconds into `out` (only its joints), interpolating linearly
+ * between the two nearest samples (translations lerped, rotations nlerped along the shorter
+ * arc). Looping clips wrap; others clamp. The time comes in an object (a player's state, a
+ * clock) so that no double is boxed across the call. Allocates: no.
+ */
+export function sampleClip(bound: BoundClip, at: { readonly time: number }, out: Pose): void {
+  const clip = bound.clip;
+  const nj = clip.joints.length;
+  const targets = bound.targets;
+  const keys = clipKeysAt(clip, at.time, SCRATCH_KEYS);
+  const k0 = keys.k0, k1 = keys.k1, a = keys.a, b = keys.b;
   const r = clip.r, or = out.r;
   const base0 = k0 * nj, base1 = k1 * nj;
   for (let c = 0; c < nj; c++) {

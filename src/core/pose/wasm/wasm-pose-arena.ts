@@ -24,7 +24,7 @@
  * The extra float after t lets the kernel load a joint's translation as one v128 at the last
  * joint without reading past the pose (the fourth lane is never used).
  */
-import type { BoundClip, ClipDef } from '../../clip/index.ts';
+import { clipKeysAt, type BoundClip, type ClipDef, type ClipKeys } from '../../clip/index.ts';
 import type { SkeletonDef } from '../../skeleton/index.ts';
 import type { BlendLayout } from '../blend.ts';
 import { createPose, type Pose } from '../pose.ts';
@@ -207,6 +207,7 @@ class Arena implements WasmPoseArena {
   private readonly additiveKernel: AdditiveExports;
   private readonly key: object = {};
   private readonly clips = new WeakMap<BoundClip, WasmClip>();
+  private readonly keys: ClipKeys = { k0: 0, k1: 0, a: 0, b: 1 };
   private readonly clipData = new WeakMap<ClipDef, ClipData>();
   private readonly skeletons = new WeakMap<SkeletonDef, WeakMap<Float32Array, WasmSkeleton>>();
   private readonly rests = new WeakMap<SkeletonDef, WasmRest>();
@@ -352,19 +353,9 @@ class Arena implements WasmPoseArena {
     if (o.arenaKey !== this.key || o.nJoints < wclip.minJoints) {
       throw new Error('[pose] clip sample output is not a pose of this arena with the clip\'s joints');
     }
-    // sampleClip's frame arithmetic, verbatim
-    const nf = wclip.nFrames;
-    let f = at.time * wclip.fps;
-    if (wclip.loop && nf > 1) {
-      const span = nf - 1;
-      f = f - Math.floor(f / span) * span;
-    } else if (f < 0) f = 0;
-    else if (f > nf - 1) f = nf - 1;
-    let k0 = Math.floor(f);
-    if (k0 >= nf - 1) k0 = nf > 1 ? nf - 2 : 0;
-    let k1 = nf > 1 ? k0 + 1 : 0;
-    let a = nf > 1 ? f - k0 : 0;
-    let b = 1 - a;
+    // sampleClip's frame arithmetic: the same function
+    const keys = clipKeysAt(wclip, at.time, this.keys);
+    let k0 = keys.k0, k1 = keys.k1, a = keys.a, b = keys.b;
     if (!(k0 >= 0)) {
       // a NaN or wrapped-negative frame: JS reads undefined keys, which makes every value NaN
       k0 = 0; k1 = 0; a = Number.NaN; b = Number.NaN;
