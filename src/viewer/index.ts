@@ -2,3 +2,4 @@
 export * from './viewer.ts';
 export * from './skeleton-view.ts';
 export * from './bone-radii.ts';
+export * from './character-view.ts';
