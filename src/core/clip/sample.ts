@@ -46,15 +46,17 @@ export interface ClipKeys {
 const SCRATCH_KEYS: ClipKeys = { k0: 0, k1: 0, a: 0, b: 1 };
 
 /**
- * Which two samples of a clip to interpolate at `time` seconds, and by how much: looping
+ * Which two samples of a clip to interpolate at `at.time` seconds, and by how much: looping
  * clips wrap over (nFrames - 1) / fps, others clamp to their ends. Writes and returns `out`
- * (a NaN time gives NaN keys). Every sampler (JS and wasm) uses this one rule. Allocates: no.
+ * (a NaN time gives NaN keys). Every sampler (JS and wasm) uses this one rule. The time
+ * comes in an object so that no double is boxed across the call. Allocates: no.
  */
 export function clipKeysAt(
-  clip: { readonly nFrames: number; readonly fps: number; readonly loop: boolean }, time: number, out: ClipKeys,
+  clip: { readonly nFrames: number; readonly fps: number; readonly loop: boolean },
+  at: { readonly time: number }, out: ClipKeys,
 ): ClipKeys {
   const nf = clip.nFrames;
-  let f = time * clip.fps;
+  let f = at.time * clip.fps;
   if (clip.loop && nf > 1) {
     const span = nf - 1;
     f = f - Math.floor(f / span) * span;
@@ -79,7 +81,7 @@ export function sampleClip(bound: BoundClip, at: { readonly time: number }, out:
   const clip = bound.clip;
   const nj = clip.joints.length;
   const targets = bound.targets;
-  const keys = clipKeysAt(clip, at.time, SCRATCH_KEYS);
+  const keys = clipKeysAt(clip, at, SCRATCH_KEYS);
   const k0 = keys.k0, k1 = keys.k1, a = keys.a, b = keys.b;
   const r = clip.r, or = out.r;
   const base0 = k0 * nj, base1 = k1 * nj;

@@ -208,6 +208,9 @@ class PoseCoordinator implements Coordinator {
   /** Delivers last frame's direct messages and broadcasts. */
   private deliver(): void {
     const bus = this.bus, chors = this.chors;
+    // Most frames carry no messages: skip the swap and the memory traffic of touching every
+    // character's queues for nothing.
+    if (bus.isIdle()) return;
     bus.beginFrame();
     const nPending = bus.nPending();
     for (let i = 0; i < nPending; i++) chors[bus.pendingTarget(i)].receive(bus.pendingMessage(i));

@@ -16,6 +16,8 @@ export interface MessageBus {
   broadcast(message: Message): void;
   /** Makes last frame's messages deliverable and starts collecting this frame's. Allocates: no. */
   beginFrame(): void;
+  /** True when nothing was sent last frame and nothing waits: the frame has nothing to deliver. */
+  isIdle(): boolean;
   nPending(): number;
   pendingTarget(i: number): number;
   pendingMessage(i: number): Message;
@@ -76,6 +78,11 @@ class DoubleBufferedBus implements MessageBus {
     this.nextTargets = t;
     this.nextMessages = m;
     this.nextBroadcasts = b;
+  }
+
+  isIdle(): boolean {
+    return this.nextTargets.count === 0 && this.nextBroadcasts.count === 0
+      && this.curTargets.count === 0 && this.curBroadcasts.count === 0;
   }
 
   nPending(): number {

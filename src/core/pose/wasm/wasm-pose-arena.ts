@@ -354,7 +354,7 @@ class Arena implements WasmPoseArena {
       throw new Error('[pose] clip sample output is not a pose of this arena with the clip\'s joints');
     }
     // sampleClip's frame arithmetic: the same function
-    const keys = clipKeysAt(wclip, at.time, this.keys);
+    const keys = clipKeysAt(wclip, at, this.keys);
     let k0 = keys.k0, k1 = keys.k1, a = keys.a, b = keys.b;
     if (!(k0 >= 0)) {
       // a NaN or wrapped-negative frame: JS reads undefined keys, which makes every value NaN
