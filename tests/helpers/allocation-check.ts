@@ -26,39 +26,56 @@ function graphWithEveryNodeKind() {
  * process that runs both kernels through the same functions deoptimizes them, and code that
  * is not optimized boxes every double it reads, which this check would see.
  */
-export async function expectNoAllocationOver100kFrames(poseKernel: 'wasm' | 'js'): Promise<void> {
+/** What to run: the kernel, how many characters and how many frames per measured window. */
+export interface AllocationRun {
+  readonly poseKernel: 'wasm' | 'js';
+  readonly characters: number;
+  readonly frames: number;
+}
+
+/**
+ * Runs a world of `characters` characters of the every-node-kind graph for `frames` frames
+ * and expects no allocation in the project's code: below one byte per character-frame. Both
+ * few characters for long and many for shorter are worth running: V8 inlines and optimizes
+ * differently for one case and the other, and a closure in a per-frame method (which
+ * allocates its context on every call) showed only with many characters.
+ */
+export async function expectNoAllocation(run: AllocationRun): Promise<void> {
+  const { poseKernel, characters, frames } = run;
   const scene = {
     kind: 'adapt-scene', schemaVersion: 1, seed: 7,
     characterTypes: [{ id: 't', skeleton: { builtin: 'referenceHumanoid' }, posegraph: graphWithEveryNodeKind() }],
-    characters: [{ id: 'a', type: 't' }, { id: 'b', type: 't', position: [1, 0, 0] }],
+    characters: Array.from({ length: characters }, (_, i) => ({ id: `c${String(i).padStart(3, '0')}`, type: 't', position: [i % 8, 0, Math.floor(i / 8)] })),
   };
   const world = createWorld(scene, { registry: createStandardRegistry(), clips: createDemoClips(), poseKernel });
   expect(world.poseKernel).toBe(poseKernel);
   const a = world.characters[0].coordinator;
+  const chunk = frames / 100;
   // Warm up: bind-time caches (clips bind on first use) and the JIT's tiers. Interpreted and
   // baseline code boxes every double it touches, so the measurement starts once the hot
   // paths run optimized, with the same parameter changes as below.
   a.setParam('aimYaw', -1); // parameters keep changing, so weights and shares are recomputed
   for (let i = 0; i < 40; i++) {
     a.setParam('wg', i % 2 === 0 ? 0.2 : 0.9);
-    world.step(1000);
+    world.step(chunk);
   }
   // The profiler samples one allocation per 128 bytes on average and scales each sample up,
-  // so a single 16-byte object (a boxed double) per frame would show as about 1.6 MB in a
-  // window of 100,000 frames. What may remain are the engine's one-off costs (feedback
-  // vectors, inline caches) and the 100 calls into setParam and step from this test: a few
-  // kilobytes. The bound is one byte per frame, far below any per-frame allocation.
+  // so a single 16-byte object (a boxed double) per character-frame would show as 16 bytes
+  // per character-frame. What may remain are the engine's one-off costs (feedback vectors,
+  // inline caches) and the 100 calls into setParam and step from this test: a few kilobytes.
+  // The bound is one byte per character-frame, far below any per-frame allocation.
   // The optimizing compiler runs on a background thread, which a loaded machine (tests run
   // two files at once) can delay past the warm-up; code still waiting for it boxes numbers.
   // So up to three windows are measured and the cleanest counts: a real per-frame allocation
   // shows in every window.
+  const bound = characters * frames;
   let ours: Awaited<ReturnType<typeof sampleAllocations>> = [];
   let bytes = Infinity;
-  for (let window = 0; window < 3 && bytes >= 100_000; window++) {
+  for (let window = 0; window < 3 && bytes >= bound; window++) {
     const sites = await sampleAllocations(() => {
       for (let i = 0; i < 100; i++) {
         a.setParam('wg', i % 2 === 0 ? 0.2 : 0.9);
-        world.step(1000);
+        world.step(chunk);
       }
     }, 128);
     const found = sites.filter((s) => s.url.includes('/src/'));
@@ -68,8 +85,8 @@ export async function expectNoAllocationOver100kFrames(poseKernel: 'wasm' | 'js'
       ours = found;
     }
   }
-  expect(bytes, JSON.stringify(ours, null, 1)).toBeLessThan(100_000);
-  expect(world.frame % 100_000).toBe(40_000);
+  expect(bytes, JSON.stringify(ours, null, 1)).toBeLessThan(bound);
+  expect(world.frame % frames).toBe((40 * chunk) % frames);
   expect(Number.isFinite(world.poseHash())).toBe(true);
+  world.dispose();
 }
-

@@ -63,16 +63,26 @@ class ClipPlayer implements Choreographer {
     };
   }
 
-  /** Resolves the sampled clip and its event messages for `state.clip` when it has changed. */
+  /**
+   * The sampled clip for `state.clip`, resolved again only when the name has changed. The
+   * lookup lives in its own method: a function that creates a closure allocates a context on
+   * every call, even on the path that does not create it.
+   */
   private resolve(): SampledClip | null {
+    if (this.state.clip === this.currentName) return this.current;
+    return this.resolveChanged();
+  }
+
+  /** Looks up the sampled clip and its event messages for a new `state.clip`. Bind-time work. */
+  private resolveChanged(): SampledClip | null {
     const name = this.state.clip;
-    if (name === this.currentName) return this.current;
     this.currentName = name;
     this.current = name === '' ? null : (this.bind.clip(name) ?? null);
     let events = this.events.get(name);
     if (!events) {
+      const id = this.bind.id;
       events = (this.current?.bound.clip.events ?? []).map((e) => ({
-        type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: this.bind.id },
+        type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: id },
       }) as EventMessage);
       this.events.set(name, events);
     }

@@ -1,9 +1,13 @@
 import { expect, test } from 'vitest';
-import { expectNoAllocationOver100kFrames } from '../../helpers/allocation-check.ts';
+import { expectNoAllocation } from '../../helpers/allocation-check.ts';
 import { sampleAllocations } from '../../helpers/allocation.ts';
 
 test('running a compiled graph for 100,000 frames with the wasm kernel allocates nothing in the project code', async () => {
-  await expectNoAllocationOver100kFrames('wasm');
+  await expectNoAllocation({ poseKernel: 'wasm', characters: 2, frames: 100_000 });
+}, 120_000);
+
+test('32 characters for 10,000 frames with the wasm kernel allocate nothing in the project code', async () => {
+  await expectNoAllocation({ poseKernel: 'wasm', characters: 32, frames: 10_000 });
 }, 120_000);
 
 test('the allocation probe itself sees an allocation in project-like code', async () => {
