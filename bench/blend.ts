@@ -5,7 +5,8 @@
  * characters. Both sides run the same stages each frame: clip sampling, blending, world
  * matrices and skinning matrices. Before timing, the bench checks that both produce the same
  * final local pose within 0.5 degrees per joint. Then it measures our blend kernel alone for
- * 1000 characters x 32 joints with k = 1, 3, 6 and 8 inputs.
+ * 1000 characters x 32 joints with k = 1, 3, 6 and 8 inputs. Both sides are timed in
+ * alternating rounds and each keeps its fastest round (see timeBoth).
  */
 import { performance } from 'node:perf_hooks';
 import * as THREE from 'three';
@@ -162,17 +163,31 @@ export function maxDifferenceDeg(a: Side, b: Side, n: number, nj: number): numbe
   return worst;
 }
 
-/** Median of several timed runs of `frames` frames, in microseconds per frame. */
-function timeFrames(side: Side, frames: number, runs: number): number {
-  const samples: number[] = [];
-  for (let r = 0; r < runs; r++) {
-    (globalThis as { gc?: () => void }).gc?.();
-    const t0 = performance.now();
-    for (let f = 0; f < frames; f++) side.frame();
-    samples.push(((performance.now() - t0) * 1000) / frames);
+/**
+ * Microseconds per frame of one timed run of `frames` frames, after one untimed frame that
+ * brings this side's data back into the caches (the other side's round evicted it).
+ */
+function timeRun(side: Side, frames: number): number {
+  (globalThis as { gc?: () => void }).gc?.();
+  side.frame();
+  const t0 = performance.now();
+  for (let f = 0; f < frames; f++) side.frame();
+  return ((performance.now() - t0) * 1000) / frames;
+}
+
+/**
+ * Times both sides in alternating rounds, so that whatever else the machine is doing falls on
+ * both alike, and keeps each side's fastest round: interference only ever adds time, so the
+ * minimum is the estimate least disturbed by it.
+ */
+function timeBoth(ours: Side, mixer: Side, frames: number, rounds: number): { oursUs: number; mixerUs: number } {
+  let oursUs = Infinity, mixerUs = Infinity;
+  const mixerFrames = Math.max(3, Math.round(frames / 4));
+  for (let r = 0; r < rounds; r++) {
+    oursUs = Math.min(oursUs, timeRun(ours, frames));
+    mixerUs = Math.min(mixerUs, timeRun(mixer, mixerFrames));
   }
-  samples.sort((x, y) => x - y);
-  return samples[Math.floor(samples.length / 2)];
+  return { oursUs, mixerUs };
 }
 
 /** Runs the benchmark; prints a table and, with --json, one JSON line. */
@@ -188,10 +203,10 @@ export async function run(args: string[]): Promise<void> {
     for (let f = 0; f < 37; f++) { ours.frame(); mixer.frame(); }
     const maxDiffDeg = maxDifferenceDeg(ours, mixer, n, nj);
     if (!(maxDiffDeg <= 0.5)) throw new Error(`[bench] the two sides differ by ${maxDiffDeg.toFixed(3)} degrees (> 0.5) at N=${n}`);
-    const frames = Math.max(5, Math.round(20000 / n));
+    const frames = Math.max(10, Math.round(40000 / n));
     for (let f = 0; f < frames; f++) { ours.frame(); mixer.frame(); } // warm both
-    const oursUs = timeFrames(ours, frames, 7) / n;
-    const mixerUs = timeFrames(mixer, Math.max(3, Math.round(frames / 4)), 5) / n;
+    const t = timeBoth(ours, mixer, frames, 9);
+    const oursUs = t.oursUs / n, mixerUs = t.mixerUs / n;
     rows.push({ n, oursUsPerChar: round(oursUs), mixerUsPerChar: round(mixerUs), ratio: round(mixerUs / oursUs), maxDiffDeg: round(maxDiffDeg, 4) });
   }
   const kernels = measureBlendKernels({ ks: [1, 3, 6, 8] });
