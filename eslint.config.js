@@ -5,6 +5,7 @@ import tseslint from 'typescript-eslint';
 
 const three = { group: ['three', 'three/*'], message: 'Only src/viewer and above (and choreographer adapters) may import three.js.' };
 const react = { group: ['react', 'react/*', 'react-dom', 'react-dom/*', '@xyflow/*', 'zustand', 'zustand/*'], message: 'Only src/editor imports React.' };
+const recast = { group: ['@recast-navigation/*'], message: 'Only src/nav-recast imports recast-navigation-js; core has its own Navigator types.' };
 const layer = (name) => ({ group: [`**/${name}`, `**/${name}/**`], message: `This layer may not import src/${name} (DESIGN.md section 1).` });
 
 /** no-restricted-imports for one folder: the patterns it must not import. */
@@ -27,7 +28,7 @@ export default tseslint.config(
       '@typescript-eslint/consistent-type-imports': 'error',
     },
   },
-  restrict(['src/core/**'], [three, react, layer('choreographers'), layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
+  restrict(['src/core/**'], [three, react, recast, layer('choreographers'), layer('behavior'), layer('assets'), layer('nav-recast'), layer('viewer'), layer('runtime'), layer('editor')]),
   {
     files: ['src/core/**'],
     languageOptions: { globals: { window: 'off', document: 'off', requestAnimationFrame: 'off' } },
@@ -42,6 +43,8 @@ export default tseslint.config(
   restrict(['src/choreographers/three-*/**'], [react, layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/behavior/**'], [three, react, layer('choreographers'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/assets/**'], [react, layer('choreographers'), layer('behavior'), layer('viewer'), layer('runtime'), layer('editor')]),
+  // The recast-navigation-js Navigator: imports core only (a sibling of assets).
+  restrict(['src/nav-recast/**'], [three, react, layer('choreographers'), layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/viewer/**'], [react, layer('runtime'), layer('editor')]),
   restrict(['src/runtime/**'], [react, layer('editor')]),
 );

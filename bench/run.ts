@@ -4,6 +4,8 @@
  */
 const BENCHES: Record<string, () => Promise<{ run(args: string[]): Promise<void> }>> = {
   blend: () => import('./blend.ts'),
+  navmesh: () => import('./navmesh.ts'),
+  crowd: () => import('./crowd.ts'),
 };
 
 const [benchName, ...args] = process.argv.slice(2);

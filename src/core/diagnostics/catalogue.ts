@@ -115,6 +115,21 @@ export const DIAGNOSTIC_CATALOGUE = {
   'import/humanoid-incomplete': { severity: 'info', title: 'Core humanoid bones could not be mapped' },
   'import/reoriented': { severity: 'info', title: 'The skeleton was turned to stand +Y up and face +Z' },
   'import/rescaled': { severity: 'info', title: 'The standing height was implausible (or overridden) and was rescaled' },
+  // any supported file by its extension, and one character's clip library from many files (src/assets/merge)
+  'merge/unsupported-file': { severity: 'error', title: 'The file type is not one the importers read' },
+  'merge/unknown-clip': { severity: 'error', title: 'The file has no clip of that name, or no clip at all' },
+  'merge/file-failed': { severity: 'warning', title: 'A file could not be imported; its clips were left out of the library' },
+  'merge/no-clips': { severity: 'warning', title: 'A file brought no clips to the library' },
+  'merge/not-humanoid': { severity: 'warning', title: 'A file\'s skeleton differs from the character\'s and does not map as a humanoid; its clips were left out' },
+  'merge/clip-failed': { severity: 'warning', title: 'A clip could not be retargeted onto the character and was left out' },
+  'merge/retargeted': { severity: 'info', title: 'A file\'s clips were retargeted onto the character\'s skeleton by the humanoid mapping' },
+  'merge/clip-renamed': { severity: 'info', title: 'A clip\'s name was taken by an earlier clip; it was renamed' },
+  // FBX import through three.js's FBXLoader (src/assets/fbx)
+  'fbx/unreadable': { severity: 'error', title: 'The FBX file could not be parsed' },
+  'fbx/truncated': { severity: 'error', title: 'The FBX file ends before its records or blocks do (cut short)' },
+  'fbx/no-bones': { severity: 'error', title: 'The FBX file has no bones, so no skeleton to import' },
+  'fbx/units': { severity: 'info', title: 'The unit scale read from the FBX file' },
+  'fbx/textures-skipped': { severity: 'info', title: 'Textures and images in the FBX file were not loaded (import reads the skeleton and clips)' },
 } as const satisfies Record<string, { severity: Severity; title: string }>;
 
 /** A code from the catalogue. */

@@ -4,6 +4,7 @@
  * (environment, trees, events, triggers, camera) through migrations; this schema is the one
  * source of its types. Unknown fields are errors, not silently dropped.
  */
+import { CharacterNavSchema, NavEnvironmentSchema } from '../nav/index.ts';
 import { PoseGraphSchema } from '../posegraph/index.ts';
 import { z } from '../zod.ts';
 
@@ -37,6 +38,8 @@ export const CharacterSchema = z.strictObject({
   heading: z.number().finite().default(0),
   /** Initial pose graph parameter values (set at once, no smoothing). */
   params: z.record(z.string().max(128), z.number().finite()).optional(),
+  /** Its navigation agent and goals (needs the scene's environment); without it navigation leaves the root alone. */
+  nav: CharacterNavSchema.optional(),
 });
 
 /** The scene document. */
@@ -47,6 +50,8 @@ export const SceneSchema = z.strictObject({
   seed: z.number().int().min(0).max(0xffffffff),
   characterTypes: z.array(CharacterTypeSchema).max(256),
   characters: z.array(CharacterSchema).max(10000),
+  /** Walkable geometry, obstacles and navmesh settings (src/core/nav/nav-schema.ts). Optional. */
+  environment: NavEnvironmentSchema.optional(),
 });
 
 /** A scene document. */

@@ -6,6 +6,7 @@
  */
 import type { ClipLibrary } from '../clip/index.ts';
 import { coordinatorArenaBytes, createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState, type StepClock } from '../coordinator/index.ts';
+import { createSceneNavigation, type NavSnapshot, type SceneNavigation, type SceneNavigationOptions } from '../nav/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
 import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
 import { skeletonForType, validateScene, type SceneDef } from '../scene/index.ts';
@@ -24,6 +25,12 @@ export interface WorldEnv {
    * give the same poses bit for bit. Default: 'wasm' where the engine has WebAssembly SIMD.
    */
   readonly poseKernel?: 'wasm' | 'js';
+  /**
+   * Navigation for scenes with an environment: the navigator factories ('recast' comes from
+   * src/nav-recast, so core stays library-free; 'simple' is built in), a mesh file resolver
+   * and layer options.
+   */
+  readonly navigation?: SceneNavigationOptions;
 }
 
 /** One character in the world. */
@@ -53,6 +60,8 @@ export interface WorldSnapshot {
     readonly angularVelocity: number;
     readonly coordinator: CoordinatorSnapshot;
   }[];
+  /** Navigation's place in its input log (restore replays navigation up to it). */
+  readonly navigation?: NavSnapshot;
 }
 
 /** The world. */
@@ -71,9 +80,14 @@ export interface World {
   poseHash(): number;
   snapshot(): WorldSnapshot;
   restore(snapshot: WorldSnapshot): void;
+  /**
+   * Navigation, when the scene has an environment: stepped before the coordinators each
+   * frame, it writes the roots of characters with a `nav` block.
+   */
+  readonly navigation: SceneNavigation | undefined;
   /** Which blend kernel the coordinators run. */
   readonly poseKernel: 'wasm' | 'js';
-  /** Frees the pose arena; the world must not be stepped afterwards. */
+  /** Frees the pose arena and navigation (its native memory); the world must not be stepped afterwards. */
   dispose(): void;
 }
 
@@ -126,6 +140,9 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
       };
     });
   const byId = new Map(characters.map((c) => [c.id, c]));
+  const navigation = scene.environment
+    ? createSceneNavigation(scene.environment, characters.map((c, i) => ({ id: c.id, nav: sorted[i].nav, root: c.root })), { ...env.navigation, rate })
+    : undefined;
   const hasher = createPoseHasher();
   let frame = 0;
   const clock: StepClock = { dt, time: 0, frame: 0 };
@@ -148,6 +165,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
       for (let f = 0; f < nFrames; f++) {
         clock.time = frame / rate;
         clock.frame = frame;
+        navigation?.step(clock);
         for (let i = 0; i < characters.length; i++) {
           const c = characters[i];
           c.coordinator.update(clock, c.root, c.rng);
@@ -175,13 +193,17 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
           rng: c.rng.state(), position: c.root.position.slice(), velocity: c.root.velocity.slice(),
           heading: c.root.heading, angularVelocity: c.root.angularVelocity, coordinator: c.coordinator.snapshot(),
         })),
+        navigation: navigation?.snapshot(),
       };
     },
+    navigation,
     poseKernel,
     dispose() {
+      navigation?.dispose();
       arena?.dispose();
     },
     restore(s) {
+      if (navigation && s.navigation) navigation.restore(s.navigation);
       frame = s.frame;
       s.characters.forEach((cs, i) => {
         const c = characters[i];
