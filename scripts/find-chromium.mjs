@@ -33,7 +33,7 @@ export async function findChromium() {
   const isRootOnDebian = existsSync('/etc/debian_version') && typeof process.getuid === 'function' && process.getuid() === 0;
   if (isRootOnDebian) {
     console.log('adapt-web: no Chromium found; installing Debian chromium (apt-get install -y chromium)');
-    execSync('apt-get update && apt-get install -y chromium', { stdio: 'inherit' });
+    execSync('apt-get update && apt-get install -y chromium', { stdio: 'inherit', env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
     if (existsSync(DEBIAN_CHROMIUM)) return DEBIAN_CHROMIUM;
   }
   console.error("adapt-web: no Chromium found; install Debian's chromium (apt-get install chromium) or set CHROMIUM_PATH");
