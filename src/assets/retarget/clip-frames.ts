@@ -5,8 +5,7 @@
  * Bake-time code: the functions allocate nothing, their callers allocate the buffers.
  */
 import type { BoundClip } from '../../core/clip/index.ts';
-import { qMultiply, qRotateVec3 } from '../../core/math/index.ts';
-import type { SkeletonDef } from '../../core/skeleton/index.ts';
+import { computeWorldTransforms, type SkeletonDef } from '../../core/skeleton/index.ts';
 
 /** Local transforms (3 + 4 floats per joint, float64) and their world counterparts. */
 export interface PoseBuffers64 {
@@ -61,20 +60,7 @@ export function writeClipFrame64(bound: BoundClip, k: number, b: PoseBuffers64):
 
 /** World transforms from the local buffers (parents before children). Allocates: no. */
 export function forwardKinematics64(skeleton: SkeletonDef, b: PoseBuffers64): void {
-  const parents = skeleton.parents;
-  const { localT, localR, worldT, worldR } = b;
-  for (let j = 0; j < parents.length; j++) {
-    const p = parents[j];
-    const j3 = 3 * j, j4 = 4 * j;
-    if (p < 0) {
-      worldT[j3] = localT[j3]; worldT[j3 + 1] = localT[j3 + 1]; worldT[j3 + 2] = localT[j3 + 2];
-      worldR[j4] = localR[j4]; worldR[j4 + 1] = localR[j4 + 1]; worldR[j4 + 2] = localR[j4 + 2]; worldR[j4 + 3] = localR[j4 + 3];
-      continue;
-    }
-    qRotateVec3(worldT, j3, worldR, 4 * p, localT, j3);
-    worldT[j3] += worldT[3 * p]; worldT[j3 + 1] += worldT[3 * p + 1]; worldT[j3 + 2] += worldT[3 * p + 2];
-    qMultiply(worldR, j4, worldR, 4 * p, localR, j4);
-  }
+  computeWorldTransforms(skeleton, b.localT, b.localR, b.worldT, b.worldR);
 }
 
 /** The rest pose's world transforms of `skeleton`, in float64. Allocates. */

@@ -6,13 +6,16 @@ import { m4FromTR, m4InvertRigid, m4MultiplyAffine } from '../math/mat4.ts';
 import { qMultiply, qRotateVec3 } from '../math/quat.ts';
 import type { SkeletonDef } from './skeleton-def.ts';
 
+/** Pose storage: float32 for poses, float64 where a pipeline bakes in double precision. */
+export type FloatArray = Float32Array | Float64Array;
+
 /**
  * Model-space translations (3 per joint) and rotations (4 per joint) from local ones.
  * Writes `worldT` and `worldR`; reads `localT` and `localR`. Roots stay as they are.
  */
 export function computeWorldTransforms(
-  skeleton: SkeletonDef, localT: Float32Array, localR: Float32Array,
-  worldT: Float32Array, worldR: Float32Array,
+  skeleton: SkeletonDef, localT: FloatArray, localR: FloatArray,
+  worldT: FloatArray, worldR: FloatArray,
 ): void {
   const parents = skeleton.parents;
   const n = parents.length;

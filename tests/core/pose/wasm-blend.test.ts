@@ -10,20 +10,7 @@ import {
 } from '../../../src/core/pose/wasm/index.ts';
 import { BLEND_WASM_BASE64 } from '../../../src/core/pose/wasm/blend-wasm-bytes.ts';
 import { createReferenceHumanoid, createSkeletonDef, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
-
-/** mulberry32: seeded uniform numbers in [0, 1). */
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-type Rng = () => number;
+import { mulberry32, type Rng } from '../../helpers/rng.ts';
 
 /** A uniformly random unit quaternion (Shoemake), either sign. */
 function randomQuat(rng: Rng, out: Float32Array, o: number): void {

@@ -7,20 +7,7 @@ import {
   computeRestInverseBind, computeSkinningMatrices, computeWorldMatrices, createReferenceHumanoid,
   createSkeletonDef, type JointSpec, type SkeletonDef,
 } from '../../../src/core/skeleton/index.ts';
-
-/** mulberry32: seeded uniform numbers in [0, 1). */
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-type Rng = () => number;
+import { mulberry32, type Rng } from '../../helpers/rng.ts';
 
 /** A random rotation: unit (Shoemake), sometimes unnormalized, zero, tiny or huge. */
 function randomQuat(rng: Rng, out: Float32Array, o: number): void {
