@@ -13,7 +13,7 @@ export * from './overlap.ts';
 export * from './steering.ts';
 export * from './nav-progress.ts';
 export * from './nav-layer.ts';
-export * from './base64.ts';
+export * from '../encoding/index.ts';
 export * from './scene-navigation.ts';
 export * from './nav-metrics.ts';
 export * from './nav-scenario.ts';

@@ -11,7 +11,7 @@
  */
 import type { RootState } from '../coordinator/index.ts';
 import { diagnostic, type Diagnostic } from '../diagnostics/index.ts';
-import { decodeBase64, encodeBase64 } from './base64.ts';
+import { decodeBase64, encodeBase64 } from '../encoding/index.ts';
 import { createNavLayer, type NavClock, type NavLayer, type NavLayerConfig } from './nav-layer.ts';
 import { headingInto } from './nav-math.ts';
 

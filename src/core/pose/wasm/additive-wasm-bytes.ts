@@ -3,7 +3,7 @@
  * The blend's additive pass, a second WebAssembly module (2068 bytes: additive),
  * base64. Decoded without Buffer so that it runs in browsers, workers and Node alike.
  */
-import { decodeBase64 } from './blend-wasm-bytes.ts';
+import { decodeBase64OrThrow } from '../../encoding/index.ts';
 
 /** The module's size in bytes. */
 export const ADDITIVE_WASM_BYTE_LENGTH = 2068;
@@ -42,5 +42,5 @@ export const ADDITIVE_WASM_BASE64 =
 
 /** A fresh copy of the module's bytes. Bind-time: allocates. */
 export function additiveWasmBytes(): Uint8Array<ArrayBuffer> {
-  return decodeBase64(ADDITIVE_WASM_BASE64);
+  return decodeBase64OrThrow(ADDITIVE_WASM_BASE64);
 }

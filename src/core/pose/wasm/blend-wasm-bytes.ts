@@ -3,6 +3,7 @@
  * The pose kernels' WebAssembly module (3791 bytes: blendLinear, sampleClip, skin),
  * base64. Decoded without Buffer so that it runs in browsers, workers and Node alike.
  */
+import { decodeBase64OrThrow } from '../../encoding/index.ts';
 
 /** The module's size in bytes. */
 export const BLEND_WASM_BYTE_LENGTH = 3791;
@@ -63,35 +64,7 @@ export const BLEND_WASM_BASE64 =
   'GyAKQQF2QTBxaiELIAsgCGogQyBE/Q0AAQIDBAUGBxAREhMYGRob/QsEACALIAlqIEMgRP0NCAkKCwwNDg8UFRYXHB0eH/0L' +
   'BAAgCkEgaiEKIApBgAJJDQALIAdBwAFqIQcgBkEQaiEGIAVBAWshBSAFDQALCws=';
 
-const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
-
-/** Decodes base64 (padding optional) with atob when the platform has it, else by hand. */
-export function decodeBase64(b64: string): Uint8Array<ArrayBuffer> {
-  const atob = (globalThis as { atob?: (s: string) => string }).atob;
-  if (typeof atob === 'function') {
-    const bin = atob(b64);
-    const out = new Uint8Array(bin.length);
-    for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
-    return out;
-  }
-  let end = b64.length;
-  while (end > 0 && b64[end - 1] === '=') end--;
-  const out = new Uint8Array((end * 3) >> 2);
-  let acc = 0, bits = 0, k = 0;
-  for (let i = 0; i < end; i++) {
-    const v = ALPHABET.indexOf(b64[i]);
-    if (v < 0) throw new Error('[pose] invalid base64');
-    acc = ((acc << 6) | v) & 0xffffff;
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out[k++] = (acc >> bits) & 0xff;
-    }
-  }
-  return out;
-}
-
 /** A fresh copy of the module's bytes. Bind-time: allocates. */
 export function blendWasmBytes(): Uint8Array<ArrayBuffer> {
-  return decodeBase64(BLEND_WASM_BASE64);
+  return decodeBase64OrThrow(BLEND_WASM_BASE64);
 }

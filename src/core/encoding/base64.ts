@@ -1,6 +1,7 @@
 /**
- * Standard base64 (RFC 4648, with padding) for storing a built navmesh in the scene JSON.
- * Written here so core needs neither `atob`/`btoa` nor Node's Buffer.
+ * Standard base64 (RFC 4648, with padding): a built navmesh stored in the scene JSON, the
+ * WebAssembly modules embedded in the source. Written here so core needs neither
+ * `atob`/`btoa` nor Node's Buffer, and behaves the same in browsers, workers and Node.
  */
 
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
@@ -42,4 +43,11 @@ export function decodeBase64(text: string): Uint8Array | undefined {
     if (o < out.length) out[o++] = n & 255;
   }
   return out;
+}
+
+/** Decodes base64 that the project itself generated; invalid text is a programmer error. */
+export function decodeBase64OrThrow(text: string): Uint8Array<ArrayBuffer> {
+  const bytes = decodeBase64(text);
+  if (bytes === undefined) throw new Error('[encoding] invalid base64');
+  return bytes as Uint8Array<ArrayBuffer>;
 }
