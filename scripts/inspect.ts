@@ -1,17 +1,17 @@
 // npm run inspect -- <file> [--clip NAME] [--json] [--retarget builtin]
-// Imports a character or motion file (.glb .gltf .vrm .vrma .bvh) the way the app does and
-// prints what came out: the joints, the humanoid mapping, what stayed unmapped, the standing
-// height and the clips with their durations. --json prints one JSON object instead:
-//   {"joints":43,"humanoid":{"hips":"Body",...},"unmapped":[...],"heightM":1.75,"clips":[{"name":"Walking","durationS":0.958,...}],...}
-// Exit codes: 0 imported, 1 the import failed (its diagnostics are printed), 2 bad usage.
+// Imports a character or motion file (.glb .gltf .vrm .vrma .bvh .fbx) the way the app does
+// and prints what came out: the joints, the humanoid mapping, what stayed unmapped, the
+// standing height and the clips with their durations. --retarget builtin retargets the clip
+// (--clip, else the first) onto the built-in humanoid and adds, sampled at 30 Hz, the range
+// of its head, lowest-foot and hips heights in metres. --json prints one JSON object instead:
+//   {"joints":43,"humanoid":{"hips":"Body",...},"unmapped":[...],"heightM":1.75,"clips":[{"name":"Walking","durationS":0.958,...}],
+//    "retarget":{"clip":"Walking","headHeightM":[min,max],"footHeightM":[min,max],"hipsHeightM":[min,max]}}
+// Exit codes: 0 imported, 1 the import (or the retarget) failed (its diagnostics are printed), 2 bad usage.
 import { readFileSync } from 'node:fs';
-import { extname } from 'node:path';
 import { parseArgs } from 'node:util';
-import { importBvh } from '../src/assets/bvh/index.ts';
-import {
-  buildInspectReport, humanoidIndices, importGltf, importVrma, mapHumanoid, standingHeight,
-  type ImportResult, type ImportSuccess, type InspectReport,
-} from '../src/assets/import/index.ts';
+import { createBuiltinSkeleton } from '../src/assets/humanoid/index.ts';
+import { buildInspectReport, type ImportResult, type ImportSuccess, type InspectReport } from '../src/assets/import/index.ts';
+import { fileExtension, importFile, IMPORT_EXTENSIONS, summarizeRetarget, type RetargetSummary } from '../src/assets/merge/index.ts';
 import type { Diagnostic } from '../src/core/diagnostics/index.ts';
 
 const { values, positionals } = parseArgs({
@@ -20,51 +20,31 @@ const { values, positionals } = parseArgs({
 });
 const file = positionals[0];
 if (!file) {
-  console.error('usage: npm run inspect -- <file.glb|.gltf|.vrm|.vrma|.bvh> [--clip NAME] [--json] [--retarget builtin]');
+  console.error('usage: npm run inspect -- <file.glb|.gltf|.vrm|.vrma|.bvh|.fbx> [--clip NAME] [--json] [--retarget builtin]');
   process.exit(2);
 }
 
-/** A BVH import shaped like a glTF one, so that one report covers both. */
-function bvhAsImport(text: string, name: string): ImportResult {
-  const r = importBvh(text, { name });
-  if (!r.ok) return { ok: false, diagnostics: [...r.diagnostics] };
-  const mapping = mapHumanoid(r.skeleton);
-  const skeleton = { ...r.skeleton, humanoid: humanoidIndices(r.skeleton, mapping) };
-  const height = standingHeight(skeleton, mapping);
-  return {
-    ok: true, skeleton, clips: [r.clip], mapping,
-    report: {
-      format: 'bvh', heightM: height, originalHeight: height, rescaled: false, scale: 1, units: 'm', upAxis: '+Y',
-      correction: { rotation: [0, 0, 0, 1], scale: 1, offset: [0, 0, 0] },
-      sourceUpAxis: '+Y', forwardAxis: '+Z', facingFrom: 'default', armAngleDeg: NaN, restPose: 'unknown',
-      lacks: mapping.lacks, nJoints: skeleton.jointNames.length,
-    },
-    diagnostics: [...r.diagnostics, ...mapping.diagnostics],
-  };
-}
-
 async function load(path: string): Promise<ImportResult | string> {
-  const ext = extname(path).toLowerCase();
-  const bytes = new Uint8Array(readFileSync(path));
-  const fileName = path.split(/[\\/]/).pop() ?? path;
-  switch (ext) {
-    case '.glb': case '.gltf': case '.vrm': return importGltf(bytes, { fileName });
-    case '.vrma': return importVrma(bytes, { fileName });
-    case '.bvh': return bvhAsImport(new TextDecoder().decode(bytes), fileName.replace(/\.bvh$/i, ''));
-    case '.fbx': return 'FBX is not supported by this importer yet (convert it to .glb, e.g. with Blender or FBX2glTF).';
-    default: return `Unsupported file type "${ext || '(none)'}": expected .glb, .gltf, .vrm, .vrma or .bvh.`;
+  const ext = fileExtension(path);
+  if (!(IMPORT_EXTENSIONS as readonly string[]).includes(ext)) {
+    return `Unsupported file type "${ext || '(none)'}": expected ${IMPORT_EXTENSIONS.join(', ')}.`;
   }
+  const fileName = path.split(/[\\/]/).pop() ?? path;
+  return importFile(new Uint8Array(readFileSync(path)), fileName);
 }
 
-// ---------------------------------------------------------------------------------------------
-// RETARGET HOOK (`--retarget builtin`): the retargeting step fills `report.retarget` with
-// {clip, headHeightM: [min, max], footHeightM: [min, max], hipsHeightM: [min, max]} for the
-// clip (--clip, else the first) retargeted onto the built-in humanoid, sampled at 30 Hz.
-// Until it is wired in here, the option is accepted and says so.
-// ---------------------------------------------------------------------------------------------
-function retargetHook(_result: ImportSuccess, _report: InspectReport, target: string | undefined): string | null {
+/**
+ * `--retarget builtin`: the clip (--clip, else the first) retargeted onto the built-in
+ * humanoid and sampled at 30 Hz; fills `report.retarget` with the ranges of the head, lowest
+ * foot and hips heights. Returns an error message, or null.
+ */
+function retargetStep(result: ImportSuccess, report: InspectReport, target: string | undefined, clip: string | undefined): string | null {
   if (target === undefined) return null;
-  return `--retarget ${target}: retargeting is not wired into inspect yet.`;
+  if (target !== 'builtin') return `--retarget ${target}: the only target is "builtin" (the built-in humanoid).`;
+  const r = summarizeRetarget(result, { clip, target: createBuiltinSkeleton() });
+  if (!r.ok) return `--retarget builtin: ${r.diagnostics.map((d) => `${d.code}: ${d.message}`).join(' ')}`;
+  report.retarget = r.summary;
+  return null;
 }
 
 function formatDiagnostic(d: Diagnostic): string {
@@ -93,6 +73,12 @@ function printText(path: string, r: ImportSuccess, report: InspectReport): void 
   for (const c of report.clips) {
     console.log(`  ${c.name.padEnd(16)} ${c.durationS.toFixed(3).padStart(8)} s  ${String(c.frames).padStart(5)} frames @ ${c.fps} Hz  ${c.joints} joints  ${c.loop ? 'loops' : 'once'}`);
   }
+  const rt = report.retarget as RetargetSummary | undefined;
+  if (rt) {
+    const range = (v: readonly [number, number]): string => `${v[0].toFixed(3)} .. ${v[1].toFixed(3)} m`;
+    console.log(`retargeted onto the built-in humanoid: ${rt.clip}, sampled at 30 Hz`);
+    console.log(`  head ${range(rt.headHeightM)}, lowest foot ${range(rt.footHeightM)}, hips ${range(rt.hipsHeightM)}`);
+  }
   if (r.diagnostics.length > 0) {
     console.log('diagnostics:');
     for (const d of r.diagnostics) console.log(formatDiagnostic(d));
@@ -117,10 +103,13 @@ if (values.clip !== undefined && report.clips.length === 0) {
   console.error(`No clip named "${values.clip}"; the file has: ${result.clips.map((c) => c.name).join(', ') || 'no clips'}.`);
   process.exit(2);
 }
-const retargetNote = retargetHook(result, report, values.retarget);
+const retargetError = retargetStep(result, report, values.retarget, values.clip);
+if (retargetError) {
+  console.error(retargetError);
+  process.exit(1);
+}
 if (values.json) {
   console.log(JSON.stringify(report));
 } else {
   printText(file, result, report);
 }
-if (retargetNote) console.error(retargetNote);

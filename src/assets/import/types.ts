@@ -42,8 +42,8 @@ export type AxisName = '+X' | '-X' | '+Y' | '-Y' | '+Z' | '-Z' | 'oblique';
 
 /** What the importer found and did, for the user and for `npm run inspect`. */
 export interface ImportReport {
-  /** 'glb', 'gltf', 'vrm0', 'vrm1', 'vrma' (or 'bvh', where another importer fills the report). */
-  readonly format: 'glb' | 'gltf' | 'vrm0' | 'vrm1' | 'vrma' | 'bvh';
+  /** 'glb', 'gltf', 'vrm0', 'vrm1', 'vrma' (or 'bvh', 'fbx', where another importer fills the report). */
+  readonly format: 'glb' | 'gltf' | 'vrm0' | 'vrm1' | 'vrma' | 'bvh' | 'fbx';
   /** Standing height after import, metres (lowest foot to the head top). */
   readonly heightM: number;
   /** The height measured in the file, in file units after node scales. */

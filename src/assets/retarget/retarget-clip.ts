@@ -13,14 +13,18 @@
  *                                                    the source lacks ride along at rest)
  *
  * The hips position is moved in model space: horizontal components times the leg ratio
- * r = target leg / source leg, height a_t + r * (y_s - a_s) (a = rest ankle height), so a
- * planted source foot stays planted on the target.
+ * r = target leg chain / source leg chain, height h_t + r * (y_s - h_s) (h = rest hips
+ * height: standing maps to standing). Then each target ankle is put where the source's is,
+ * relative to its rest and times r, by two-bone IK (leg-ik.ts; the hips lowered where the
+ * supporting leg cannot reach): a planted source foot stays planted on the target whatever
+ * the two legs' shapes.
  */
 import { bindClip, type ClipDef } from '../../core/clip/index.ts';
 import { diagnostic, type Diagnostic } from '../../core/diagnostics/index.ts';
 import { qConjugate, qCopy, qMultiply, qRotateVec3 } from '../../core/math/index.ts';
 import { HUMANOID_BONES, type HumanoidBoneName, type SkeletonDef } from '../../core/skeleton/index.ts';
 import { createPoseBuffers64, forwardKinematics64, restWorld64, setRest64, writeClipFrame64 } from './clip-frames.ts';
+import { legsShift, planLegs, solveLegs, type LegPlan } from './leg-ik.ts';
 import { AIM_CHILDREN, direction, shortestArc } from './rest-alignment.ts';
 import { legMetrics } from './skeleton-metrics.ts';
 
@@ -35,6 +39,11 @@ export interface RetargetOptions {
    * (T-pose vs A-pose); 'none': only the rotation from rest is transferred.
    */
   restAlignment?: 'direction' | 'none';
+  /**
+   * True (default): two-bone IK puts each target ankle where the source's is relative to its
+   * rest, scaled by the leg ratio (leg-ik.ts). False: the legs keep the copied rotations.
+   */
+  legIk?: boolean;
 }
 
 /** What {@link retargetClip} gives. */
@@ -64,6 +73,24 @@ function checkClip(clip: ClipDef): Diagnostic | null {
   return null;
 }
 
+/**
+ * Feet are aligned by their heading only. How steeply a foot points down to its ball
+ * depends on the ankle's height and the foot's length (CesiumMan's ball joint is 4 cm in
+ * front of an ankle 12 cm up: 64 degrees), while both rests stand flat on the floor; so a
+ * flat foot stays flat and a foot turned out at rest is turned as the source's.
+ */
+function isFoot(bone: HumanoidBoneName | undefined): boolean {
+  return bone === 'leftFoot' || bone === 'rightFoot';
+}
+
+/** Drops the vertical component of a unit vector and renormalizes it; false if it was (nearly) vertical. */
+function level(d: Float64Array): boolean {
+  const len = Math.hypot(d[0], d[2]);
+  if (!(len > 1e-3)) return false;
+  d[0] /= len; d[1] = 0; d[2] /= len;
+  return true;
+}
+
 /** Pairs the bones, computes their offsets and decides which target joints the result animates. */
 function planBones(source: SkeletonDef, target: SkeletonDef, sourceMask: Uint8Array, align: boolean): BonePlan {
   const nT = target.parents.length;
@@ -87,7 +114,7 @@ function planBones(source: SkeletonDef, target: SkeletonDef, sourceMask: Uint8Ar
     for (const aim of aims ?? []) {
       const sa = source.humanoid[aim], ta = target.humanoid[aim];
       if (sa === undefined || ta === undefined) continue;
-      if (direction(dS, sRest.worldT, s, sa) && direction(dT, tRest.worldT, t, ta)) {
+      if (direction(dS, sRest.worldT, s, sa) && direction(dT, tRest.worldT, t, ta) && (!isFoot(boneOf[t]) || (level(dS) && level(dT)))) {
         shortestArc(c, dT, dS);
         const deg = (2 * Math.acos(Math.min(1, Math.abs(c[3]))) * 180) / Math.PI;
         if (deg > ALIGN_REPORT_DEG) aligned.push(`${boneOf[t]} (${deg.toFixed(0)} deg)`);
@@ -122,16 +149,41 @@ function planBones(source: SkeletonDef, target: SkeletonDef, sourceMask: Uint8Ar
   return { sourceOf, offsets, channelOf, joints, aligned };
 }
 
-/** The hips mapping: scale and ankle anchors, or why it is unscaled. */
+/** The hips mapping: the leg ratio and the rest hips heights it scales about, or why it is unscaled. */
 function hipsMapping(source: SkeletonDef, target: SkeletonDef, hipsScale: number | undefined, diagnostics: Diagnostic[]) {
   const ms = legMetrics(source), mt = legMetrics(target);
   if (ms && mt) {
-    return { ratio: hipsScale ?? mt.legLength / ms.legLength, anchorS: ms.ankleHeight, anchorT: mt.ankleHeight };
+    return { ratio: hipsScale ?? mt.chainLength / ms.chainLength, anchorS: ms.hipsHeight, anchorT: mt.hipsHeight, hasLegs: true };
   }
   if (hipsScale === undefined) {
     diagnostics.push(diagnostic('retarget/no-legs', [], `The ${ms ? 'target' : 'source'} skeleton has no feet below its hips; the hips motion is moved unscaled.`));
   }
-  return { ratio: hipsScale ?? 1, anchorS: 0, anchorT: 0 };
+  return { ratio: hipsScale ?? 1, anchorS: 0, anchorT: 0, hasLegs: false };
+}
+
+/**
+ * Adds a model-space vertical shift to the hips translation at t[o3], turned into the hips'
+ * parent frame (parent p's world rotation in tW). Allocates: no (inv, v, out are scratch).
+ */
+function shiftHips(t: Float32Array, o3: number, shift: number, p: number, tW: Float64Array, inv: Float64Array, v: Float64Array, out: Float64Array): void {
+  v[0] = 0; v[1] = shift; v[2] = 0;
+  if (p >= 0) {
+    qConjugate(inv, 0, tW, 4 * p);
+    qRotateVec3(out, 0, inv, 0, v, 0);
+  } else out.set(v);
+  t[o3] += out[0]; t[o3 + 1] += out[1]; t[o3 + 2] += out[2];
+}
+
+/** Writes the legs `solveLegs` changed into frame k of `r`, keeping the previous frame's hemisphere. Allocates: no. */
+function writeSolvedLegs(legs: LegPlan, r: Float32Array, k: number, nc: number, channelOf: Int32Array): void {
+  for (let i = 0; i < legs.nLegs; i++) {
+    if (legs.solved[i] === 0) continue;
+    for (let b = 0; b < 3; b++) {
+      const o4 = (k * nc + channelOf[legs.joints[7 * i + b]]) * 4, q = 12 * i + 4 * b, l = legs.locals;
+      const sign = k > 0 && r[o4 - 4 * nc] * l[q] + r[o4 - 4 * nc + 1] * l[q + 1] + r[o4 - 4 * nc + 2] * l[q + 2] + r[o4 - 4 * nc + 3] * l[q + 3] < 0 ? -1 : 1;
+      r[o4] = sign * l[q]; r[o4 + 1] = sign * l[q + 1]; r[o4 + 2] = sign * l[q + 2]; r[o4 + 3] = sign * l[q + 3];
+    }
+  }
 }
 
 /**
@@ -139,8 +191,9 @@ function hipsMapping(source: SkeletonDef, target: SkeletonDef, hipsScale: number
  * with hips. The result animates the target's canonical bones (its `joints` are canonical
  * names) that the source has and the clip moves; bones the source lacks keep the target's
  * rest rotation, bones below them follow the source's world orientation. Only the hips get
- * a translation track (the others hold their rest offsets); locomotion metadata is scaled
- * by the leg ratio. Never throws.
+ * a translation track (the others hold their rest offsets); the legs are fitted to the
+ * source's feet unless `options.legIk` is false; locomotion metadata is scaled by the leg
+ * ratio. Never throws.
  */
 export function retargetClip(clip: ClipDef, source: SkeletonDef, target: SkeletonDef, options: RetargetOptions = {}): RetargetResult {
   const diagnostics: Diagnostic[] = [];
@@ -163,6 +216,7 @@ export function retargetClip(clip: ClipDef, source: SkeletonDef, target: Skeleto
   if (plan.aligned.length > 0) diagnostics.push(diagnostic('retarget/rest-aligned', [], `Rest directions differ and were aligned for: ${plan.aligned.join(', ')}.`));
   const hips = hipsMapping(source, target, options.hipsScale, diagnostics);
   const withT = clip.t !== undefined && plan.channelOf[hipsT] >= 0;
+  const legs: LegPlan | null = hips.hasLegs && options.legIk !== false ? planLegs(source, target, hips.ratio, plan.channelOf) : null;
 
   const nT = target.parents.length, nc = plan.joints.length, nf = clip.nFrames;
   const r = new Float32Array(4 * nc * nf);
@@ -207,6 +261,14 @@ export function retargetClip(clip: ClipDef, source: SkeletonDef, target: Skeleto
       const sign = k > 0 && r[o4 - 4 * nc] * local[0] + r[o4 - 4 * nc + 1] * local[1] + r[o4 - 4 * nc + 2] * local[2] + r[o4 - 4 * nc + 3] * local[3] < 0 ? -1 : 1;
       r[o4] = sign * local[0]; r[o4 + 1] = sign * local[1]; r[o4 + 2] = sign * local[2]; r[o4 + 3] = sign * local[3];
       if (t) { const o3 = (k * nc + c) * 3; t[o3] = lt[0]; t[o3 + 1] = lt[1]; t[o3 + 2] = lt[2]; }
+    }
+    if (legs) {
+      const reach = legsShift(legs, src.worldT, tP);
+      // without a hips track the hips cannot be lowered: the legs reach as far as they can
+      const shift = t ? reach : 0;
+      if (t && shift !== 0) shiftHips(t, (k * nc + plan.channelOf[hipsT]) * 3, shift, target.parents[hipsT], tW, inv, pos, lt);
+      solveLegs(legs, tP, tW, shift);
+      writeSolvedLegs(legs, r, k, nc, plan.channelOf);
     }
   }
   const result: ClipDef = {
