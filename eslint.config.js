@@ -42,7 +42,13 @@ export default tseslint.config(
   },
   restrict(['src/choreographers/three-*/**'], [react, layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/behavior/**'], [three, react, layer('choreographers'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
-  restrict(['src/assets/**'], [react, layer('choreographers'), layer('behavior'), layer('viewer'), layer('runtime'), layer('editor')]),
+  // Assets run in Node, workers and pages alike: three.js only in the FBX adapter, which wraps
+  // three's FBXLoader (the one off-the-shelf parser we use).
+  {
+    ...restrict(['src/assets/**'], [three, react, layer('choreographers'), layer('behavior'), layer('viewer'), layer('runtime'), layer('editor')]),
+    ignores: ['src/assets/fbx/fbx-loader-adapter.ts'],
+  },
+  restrict(['src/assets/fbx/fbx-loader-adapter.ts'], [react, layer('choreographers'), layer('behavior'), layer('viewer'), layer('runtime'), layer('editor')]),
   // The recast-navigation-js Navigator: imports core only (a sibling of assets).
   restrict(['src/nav-recast/**'], [three, react, layer('choreographers'), layer('behavior'), layer('assets'), layer('viewer'), layer('runtime'), layer('editor')]),
   restrict(['src/viewer/**'], [react, layer('runtime'), layer('editor')]),
