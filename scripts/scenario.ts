@@ -62,7 +62,7 @@ if (!nav?.layer) {
   console.error('scenario: the scene has no running navigation (no environment, or the build failed)');
   process.exit(1);
 }
-const m = runNavScenario(nav.layer, { durationS: duration, rate: world.rate, boxes: v.scene.environment?.boxes ?? [], step: () => world.step(1) });
+const m = runNavScenario(nav.layer, { durationS: duration, rate: world.rate, boxes: v.scene.environment?.boxes ?? [], step: () => world.step(1), now: () => performance.now() });
 world.dispose();
 if (json) {
   // Exactly the fields issue 5 names, in its order (the table shows the extra ones too).

@@ -19,7 +19,7 @@ export interface NavScenarioOptions {
   readonly boxes?: readonly NavBoxDef[];
   /** Steps the simulation one frame (frame index given). */
   readonly step: (frame: number) => void;
-  /** Wall clock in ms (injected); default performance.now. */
+  /** Wall clock in ms, injected by the host (core reads no clock of its own); without one, wallMsPerFrame is NaN. */
   readonly now?: () => number;
   /** Called after each step (tests hook their own checks here). */
   readonly afterStep?: (frame: number) => void;
@@ -35,7 +35,7 @@ export function allSettled(layer: NavLayer): boolean {
 /** Runs the scenario; returns its metrics. */
 export function runNavScenario(layer: NavLayer, options: NavScenarioOptions): NavMetrics {
   const rate = options.rate ?? 60;
-  const now = options.now ?? (() => performance.now());
+  const now = options.now ?? (() => NaN);
   const metrics = createNavMetrics(layer, options.boxes ?? []);
   const maxFrames = Math.ceil(options.durationS * rate);
   let frame = 0, wall = 0;

@@ -20,10 +20,15 @@ export interface SimpleNavigatorConfig {
   readonly separationMargin: number;
   /** Strength of separation, as a fraction of the agent's top speed. */
   readonly separationWeight: number;
+  /**
+   * Wall clock in ms for the build time in the stats, injected by the host (core reads no
+   * clock of its own); without one, buildMs is NaN.
+   */
+  readonly now: () => number;
 }
 
 /** Defaults of {@link SimpleNavigatorConfig}. */
-export const simpleNavigatorDefaults: SimpleNavigatorConfig = { separationMargin: 0.3, separationWeight: 1 };
+export const simpleNavigatorDefaults: SimpleNavigatorConfig = { separationMargin: 0.3, separationWeight: 1, now: () => NaN };
 
 const MODE_NONE = 0, MODE_VELOCITY = 1, MODE_TARGET = 2;
 
@@ -84,7 +89,7 @@ export function createSimpleNavigator(config: Partial<SimpleNavigatorConfig> = {
       if (input.triangles.indices.length > 6 || input.offMeshLinks.length > 0) {
         diagnostics.push(diagnostic('nav/simple-ignores-meshes', ['environment', 'navigator'], 'the simple navigator ignores meshes and off-mesh links'));
       }
-      const t0 = performance.now();
+      const t0 = cfg.now();
       ground = g;
       erode = input.params.agentRadius;
       erodeR[0] = erode;
@@ -106,7 +111,7 @@ export function createSimpleNavigator(config: Partial<SimpleNavigatorConfig> = {
       boxUsed = new Uint8Array(nBoxes);
       for (const b of input.boxes) addBox(b);
       ready = true;
-      return { ok: true, stats: { buildMs: performance.now() - t0, tiles: 1, polys: 2, fromStored: false }, diagnostics };
+      return { ok: true, stats: { buildMs: cfg.now() - t0, tiles: 1, polys: 2, fromStored: false }, diagnostics };
     },
     addAgent(p, params: NavAgentParams) {
       if (!ready) return -1;
