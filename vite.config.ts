@@ -9,6 +9,11 @@ const isolationHeaders = {
 export default defineConfig({
   server: { port: 5173, strictPort: true, headers: isolationHeaders },
   preview: { port: 4173, strictPort: true, headers: isolationHeaders },
-  build: { target: 'es2022', sourcemap: true },
+  build: {
+    target: 'es2022',
+    sourcemap: true,
+    // Every page at the root: the demo, the character sheet, the navmesh worker page.
+    rollupOptions: { input: { main: 'index.html', characters: 'characters.html', nav: 'nav.html' } },
+  },
   worker: { format: 'es' },
 });
