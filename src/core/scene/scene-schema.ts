@@ -36,6 +36,8 @@ export const CharacterSchema = z.strictObject({
   position: Vec3.default([0, 0, 0]),
   /** Heading in radians about +Y; 0 faces +Z. */
   heading: z.number().finite().default(0),
+  /** Standing height in metres, in place of its type's skeleton height (same range). */
+  height: z.number().finite().min(0.3).max(3).optional(),
   /** Initial pose graph parameter values (set at once, no smoothing). */
   params: z.record(z.string().max(128), z.number().finite()).optional(),
   /** Its navigation agent and goals (needs the scene's environment); without it navigation leaves the root alone. */

@@ -13,9 +13,12 @@ export type SceneValidation =
   | { readonly ok: true; readonly scene: SceneDef; readonly diagnostics: readonly Diagnostic[] }
   | { readonly ok: false; readonly diagnostics: readonly Diagnostic[] };
 
-/** Builds the skeleton a character type names. Bind-time: allocates. */
-export function skeletonForType(type: CharacterTypeDef): SkeletonDef {
-  return createReferenceHumanoid({ height: type.skeleton.height });
+/**
+ * Builds the skeleton a character type names, at `height` metres when given (a character's
+ * own height, in place of the type's). Bind-time: allocates.
+ */
+export function skeletonForType(type: CharacterTypeDef, height?: number): SkeletonDef {
+  return createReferenceHumanoid({ height: height ?? type.skeleton.height });
 }
 
 /** Validates any value as a scene document; never throws. */

@@ -108,16 +108,29 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
   const scene: SceneDef = validation.scene;
   const rate = env.rate ?? 60;
   const dt = 1 / rate;
-  const types = new Map(scene.characterTypes.map((t) => {
-    const skeleton = skeletonForType(t);
-    return [t.id, { skeleton, plan: compilePoseGraph(t.posegraph, env.registry, skeleton) }] as const;
-  }));
+  // One skeleton and compiled plan per character type and standing height: each type at its
+  // own height, plus one more for each height characters give in place of their type's.
+  const typeDefs = new Map(scene.characterTypes.map((t) => [t.id, t] as const));
+  const types = new Map<string, { readonly skeleton: SkeletonDef; readonly plan: ReturnType<typeof compilePoseGraph> }>();
+  const bindType = (typeId: string, height?: number) => {
+    const t = typeDefs.get(typeId) ?? unknownType(typeId);
+    const key = height === undefined ? typeId : `${typeId}@${height}`;
+    let bound = types.get(key);
+    if (bound === undefined) {
+      const skeleton = skeletonForType(t, height);
+      bound = { skeleton, plan: compilePoseGraph(t.posegraph, env.registry, skeleton) };
+      types.set(key, bound);
+    }
+    return bound;
+  };
+  for (const t of scene.characterTypes) bindType(t.id);
   const sorted = [...scene.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
+  for (const c of sorted) bindType(c.type, c.height);
   const poseKernel = env.poseKernel ?? (isWasmSimdSupported() ? 'wasm' : 'js');
   // The arena holds every pose slot and every clip the characters may bind (once per clip
   // and skeleton), so it is sized for all of them up front: it never grows.
   let arenaBytes = 65536;
-  for (const c of sorted) arenaBytes += coordinatorArenaBytes(types.get(c.type)?.plan ?? unknownType(c.type));
+  for (const c of sorted) arenaBytes += coordinatorArenaBytes(bindType(c.type, c.height).plan);
   for (const name of env.clips.names()) {
     const clip = env.clips.get(name);
     if (clip) arenaBytes += types.size * wasmClipBytes(clip.nFrames, clip.joints.length, clip.t !== undefined);
@@ -125,8 +138,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
   const arena = poseKernel === 'wasm' ? createWasmPoseArena({ capacityBytes: arenaBytes }) : undefined;
   const characters: WorldCharacter[] = sorted
     .map((c) => {
-      const type = types.get(c.type);
-      if (!type) throw new Error(`[world] unknown character type "${c.type}"`);
+      const type = bindType(c.type, c.height);
       const coordinator = createCoordinator(type.plan, { registry: env.registry, skeleton: type.skeleton, clips: env.clips, arena });
       for (const [name, value] of Object.entries(c.params ?? {})) coordinator.setParamNow(name, value);
       const n = type.skeleton.parents.length;

@@ -2,6 +2,39 @@
  * The page's test hook (DESIGN.md section 9): with `?test` in the URL the page runs no
  * animation loop and exposes `window.__adapt`, so browser tests render fixed simulated times.
  */
+/** What {@link AdaptTestHook.importBytes} reports of one import (the fields a Node import is compared on). */
+export interface ImportSummary {
+  readonly ok: boolean;
+  /** Joints of the imported skeleton (0 when the import failed). */
+  readonly joints: number;
+  /** Standing height, metres (NaN when the import failed). */
+  readonly heightM: number;
+  /** Clip names, in the import's order. */
+  readonly clips: string[];
+  /** Humanoid bones the mapping found. */
+  readonly mapped: number;
+}
+
+/**
+ * Imports a file's bytes (base64) with the same `importFile` Node runs, and summarizes the
+ * result: the browser half of the check that import runs unchanged in both. The importers
+ * load on the first call (their own chunk), so the page itself does not carry them.
+ */
+export async function importBytes(base64: string, fileName: string): Promise<ImportSummary> {
+  const binary = atob(base64);
+  const bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+  const { importFile } = await import('../../assets/index.ts');
+  const r = await importFile(bytes, fileName);
+  if (!r.ok) return { ok: false, joints: 0, heightM: NaN, clips: [], mapped: 0 };
+  return {
+    ok: true,
+    joints: r.skeleton.jointNames.length,
+    heightM: r.report.heightM,
+    clips: r.clips.map((c) => c.name),
+    mapped: Object.keys(r.mapping.bones).length,
+  };
+}
 
 /** `window.__adapt`: drives the page one fixed step at a time. */
 export interface AdaptTestHook {
@@ -17,6 +50,8 @@ export interface AdaptTestHook {
   frame(): number;
   /** Sets a pose graph parameter the way the panel's slider does (the slider moves too). */
   setParam(name: string, value: number): void;
+  /** Imports a file's bytes (base64) in the page; see {@link importBytes}. */
+  importBytes(base64: string, fileName: string): Promise<ImportSummary>;
 }
 
 declare global {
@@ -66,6 +101,7 @@ export function installTestHook(target: TestHookTarget, ready: Promise<void>): (
     time: () => target.time(),
     frame: () => target.frame(),
     setParam: (name: string, value: number) => target.setParam(name, value),
+    importBytes,
   };
   window.__adapt = hook;
   return () => {
