@@ -113,13 +113,22 @@ export function finishImport(
   };
 }
 
-async function importGltfUnsafe(bytes: Uint8Array, options: ImportOptions): Promise<ImportResult> {
+/** The first steps of every glTF-based import: the container within the size cap, then its node graph. */
+export async function readNodeGraph(
+  bytes: Uint8Array, options: ImportOptions,
+): Promise<{ ok: true; container: GltfContainer; graph: NodeGraph } | { ok: false; diagnostics: Diagnostic[] }> {
   const read = await readGltfContainer(bytes, options.maxBytes ?? DEFAULT_IMPORT_OPTIONS.maxBytes);
   if (!read.ok) return read;
-  const c = read.container;
-  const built = buildNodeGraph(c.json);
+  const built = buildNodeGraph(read.container.json);
   if (!built.ok) return built;
-  const graph = built.graph;
+  return { ok: true, container: read.container, graph: built.graph };
+}
+
+async function importGltfUnsafe(bytes: Uint8Array, options: ImportOptions): Promise<ImportResult> {
+  const read = await readNodeGraph(bytes, options);
+  if (!read.ok) return read;
+  const c = read.container;
+  const graph = read.graph;
   const vrm = readDeclaredHumanoid(c.json, graph.n);
   if (!vrm.ok) return { ok: false, diagnostics: vrm.diagnostics };
   const diagnostics: Diagnostic[] = [...vrm.diagnostics];

@@ -5,21 +5,17 @@
  * and bind to any mapped humanoid. Normalized like a character (upright, +Z, metres).
  */
 import { diagnostic } from '../../core/diagnostics/index.ts';
-import { readGltfContainer } from './gltf-container.ts';
-import { finishImport } from './import-gltf.ts';
+import { finishImport, readNodeGraph } from './import-gltf.ts';
 import { selectJoints } from './joint-set.ts';
 import { mapHumanoid } from './map-humanoid.ts';
-import { buildNodeGraph } from './node-graph.ts';
-import { DEFAULT_IMPORT_OPTIONS, type ImportOptions, type ImportResult } from './types.ts';
+import type { ImportOptions, ImportResult } from './types.ts';
 import { readVrmaHumanoid } from './vrm-humanoid.ts';
 
 async function importVrmaUnsafe(bytes: Uint8Array, options: ImportOptions): Promise<ImportResult> {
-  const read = await readGltfContainer(bytes, options.maxBytes ?? DEFAULT_IMPORT_OPTIONS.maxBytes);
+  const read = await readNodeGraph(bytes, options);
   if (!read.ok) return read;
   const c = read.container;
-  const built = buildNodeGraph(c.json);
-  if (!built.ok) return built;
-  const graph = built.graph;
+  const graph = read.graph;
   const vrma = readVrmaHumanoid(c.json, graph.n);
   if (!vrma.ok) return { ok: false, diagnostics: vrma.diagnostics };
   if (!vrma.declared || vrma.declared.bones.size === 0) {
