@@ -271,26 +271,41 @@ class Arena implements WasmPoseArena {
     return wl;
   }
 
+  /** `out` as a pose of this arena with `nJ` joints; throws for any other. Allocates: no. */
+  private checkedOutput(out: Pose, nJ: number): WasmPose {
+    const o = out as WasmPose;
+    if (o.arenaKey !== this.key || o.nJoints !== nJ) {
+      throw new Error('[pose] blend output is not a pose of this arena with the layout\'s joints');
+    }
+    return o;
+  }
+
+  /**
+   * Writes blend input i's byte offsets into the call table after checking it is a pose of
+   * this arena with `nJ` joints (the weight is the caller's: no double crosses this call).
+   * Allocates: no.
+   */
+  private tableInput(i: number, input: Pose, nJ: number): void {
+    const p = input as WasmPose;
+    if (p.arenaKey !== this.key || p.nJoints !== nJ) {
+      throw new Error(`[pose] blend input ${i} is not a pose of this arena with the layout's joints`);
+    }
+    this.i32[4 * i] = p.rByteOffset;
+    this.i32[4 * i + 1] = p.tByteOffset;
+  }
+
   blendLinear(
     out: Pose, inputs: readonly Pose[], weights: ArrayLike<number>, wl: WasmBlendLayout, refValid: boolean,
   ): void {
     if (this.isDisposed) throw new Error('[pose] wasm arena is disposed');
     if (wl.arenaKey !== this.key) throw new Error('[pose] blend layout was bound by another arena');
-    const key = this.key, nJ = wl.nJoints, additive = wl.layout.additive;
-    const o = out as WasmPose;
-    if (o.arenaKey !== key || o.nJoints !== nJ) {
-      throw new Error('[pose] blend output is not a pose of this arena with the layout\'s joints');
-    }
-    const i32 = this.i32, f64 = this.f64;
+    const nJ = wl.nJoints, additive = wl.layout.additive;
+    const o = this.checkedOutput(out, nJ);
+    const f64 = this.f64;
     for (let i = 0; i < wl.nInputs; i++) {
       if (additive[i] === 1) continue;
-      const p = inputs[i] as WasmPose;
-      if (p.arenaKey !== key || p.nJoints !== nJ) {
-        throw new Error(`[pose] blend input ${i} is not a pose of this arena with the layout's joints`);
-      }
+      this.tableInput(i, inputs[i], nJ);
       const w = weights[i];
-      i32[4 * i] = p.rByteOffset;
-      i32[4 * i + 1] = p.tByteOffset;
       f64[2 * i + 1] = w > 0 && w !== Infinity ? w : 0;
     }
     this.kernel.blendLinear(o.rByteOffset, o.tByteOffset, wl.byteOffset, refValid ? 1 : 0);
@@ -304,22 +319,14 @@ class Arena implements WasmPoseArena {
     const bl = wl as BoundLayout, idx = bl.additiveInputs, nAdd = idx.length;
     if (nAdd === 0) return;
     if (bl.rest !== rest) this.bindRest(bl, rest);
-    const key = this.key, nJ = bl.nJoints;
-    const o = out as WasmPose;
-    if (o.arenaKey !== key || o.nJoints !== nJ) {
-      throw new Error('[pose] blend output is not a pose of this arena with the layout\'s joints');
-    }
-    const i32 = this.i32, f64 = this.f64;
+    const nJ = bl.nJoints;
+    const o = this.checkedOutput(out, nJ);
+    const f64 = this.f64;
     for (let k = 0; k < nAdd; k++) {
       const i = idx[k];
-      const p = inputs[i] as WasmPose;
-      if (p.arenaKey !== key || p.nJoints !== nJ) {
-        throw new Error(`[pose] blend input ${i} is not a pose of this arena with the layout's joints`);
-      }
+      this.tableInput(i, inputs[i], nJ);
       // blendPostLinear's weight: skipped unless > 0 (NaN too), capped at 1
       const w = weights[i];
-      i32[4 * i] = p.rByteOffset;
-      i32[4 * i + 1] = p.tByteOffset;
       f64[2 * i + 1] = w > 0 ? (w > 1 ? 1 : w) : 0;
     }
     this.additiveKernel.additive(
