@@ -120,6 +120,13 @@ export function maskOf(n: number, joints: readonly number[]): Uint8Array {
   return m;
 }
 
+/** A mask of n joints, each set with probability p, drawn from `rng`. */
+export function randomMask(rng: () => number, n: number, p: number): Uint8Array {
+  const m = new Uint8Array(n);
+  for (let j = 0; j < n; j++) m[j] = rng() < p ? 1 : 0;
+  return m;
+}
+
 /** A mask of n joints, all set. */
 export function fullMask(n: number): Uint8Array {
   return new Uint8Array(n).fill(1);

@@ -13,6 +13,7 @@ import {
 import { createSkeletonDef, type JointSpec, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
 import { sampleAllocations } from '../../helpers/allocation.ts';
 import { mulberry32, type Rng } from '../../helpers/rng.ts';
+import { randomMask } from '../../helpers/pose-fixtures.ts';
 
 const root = fileURLToPath(new URL('../../../', import.meta.url));
 
@@ -60,12 +61,6 @@ function nearRest(rng: Rng, pose: Pose, skeleton: SkeletonDef, maxAngle: number)
     pose.r[4 * j + 3] = sign * (w * dw - x * dx - y * dy - z * dz);
     for (let a = 0; a < 3; a++) pose.t[3 * j + a] = skeleton.restT[3 * j + a] + 0.1 * (2 * rng() - 1);
   }
-}
-
-function randomMask(rng: Rng, n: number, p: number): Uint8Array {
-  const m = new Uint8Array(n);
-  for (let j = 0; j < n; j++) m[j] = rng() < p ? 1 : 0;
-  return m;
 }
 
 /** A weight: mostly in (0, 1], often exactly 0 or 1, sometimes above 1, negative, NaN or infinite. */

@@ -11,6 +11,7 @@ import {
 import { BLEND_WASM_BASE64 } from '../../../src/core/pose/wasm/blend-wasm-bytes.ts';
 import { createReferenceHumanoid, createSkeletonDef, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
 import { mulberry32, type Rng } from '../../helpers/rng.ts';
+import { randomMask } from '../../helpers/pose-fixtures.ts';
 
 /** A uniformly random unit quaternion (Shoemake), either sign. */
 function randomQuat(rng: Rng, out: Float32Array, o: number): void {
@@ -26,12 +27,6 @@ function randomizePose(rng: Rng, pose: Pose): void {
     randomQuat(rng, pose.r, 4 * j);
     for (let a = 0; a < 3; a++) pose.t[3 * j + a] = 2 * rng() - 1;
   }
-}
-
-function randomMask(rng: Rng, n: number, p: number): Uint8Array {
-  const m = new Uint8Array(n);
-  for (let j = 0; j < n; j++) m[j] = rng() < p ? 1 : 0;
-  return m;
 }
 
 /** A weight: mostly in (0, 1], sometimes 0, negative, NaN, infinite or large. */
