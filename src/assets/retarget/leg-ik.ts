@@ -18,6 +18,7 @@
 import { qConjugate, qMultiply, qRotateVec3 } from '../../core/math/index.ts';
 import type { SkeletonDef } from '../../core/skeleton/index.ts';
 import { restWorld64 } from './clip-frames.ts';
+import { shortestArcAt } from './rest-alignment.ts';
 
 /** Width of the soft minimum over the feet, metres of desired ankle rise. */
 const SUPPORT_WIDTH_M = 0.02;
@@ -159,13 +160,13 @@ export function solveLegs(plan: LegPlan, tP: Float64Array, tW: Float64Array, shi
     s[18] = s[0] + a * (cosA * dx + sinA * px); s[19] = s[1] + a * (cosA * dy + sinA * py); s[20] = s[2] + a * (cosA * dz + sinA * pz);
     // q2 turns the thigh onto the new knee; qs turns the (turned) shin onto the goal
     unit(s, 21, s, 3, s, 0); unit(s, 24, s, 18, s, 0);
-    arcAt(s, 28, 21, 24);
+    shortestArcAt(s, 28, s, 21, s, 24);
     s[12] = s[6] - s[3]; s[13] = s[7] - s[4]; s[14] = s[8] - s[5];
     qRotateVec3(s, 21, s, 28, s, 12);
     normalizeAt(s, 21);
     s[24] = s[0] + c * dx - s[18]; s[25] = s[1] + c * dy - s[19]; s[26] = s[2] + c * dz - s[20];
     normalizeAt(s, 24);
-    arcAt(s, 32, 21, 24);
+    shortestArcAt(s, 32, s, 21, s, 24);
     writeLocals(plan, i, tW, s);
     plan.solved[i] = 1;
   }
@@ -201,22 +202,4 @@ function unit(out: Float64Array, o: number, a: Float64Array, ao: number, b: Floa
 function normalizeAt(v: Float64Array, o: number): void {
   const len = Math.hypot(v[o], v[o + 1], v[o + 2]) || 1;
   v[o] /= len; v[o + 1] /= len; v[o + 2] /= len;
-}
-
-/**
- * s[o..o+4] = the shortest-arc rotation turning unit vector s[a..a+3] onto unit vector
- * s[b..b+3] (as rest-alignment.ts's shortestArc, on offsets).
- */
-function arcAt(s: Float64Array, o: number, a: number, b: number): void {
-  const d = s[a] * s[b] + s[a + 1] * s[b + 1] + s[a + 2] * s[b + 2];
-  let x = s[a + 1] * s[b + 2] - s[a + 2] * s[b + 1];
-  let y = s[a + 2] * s[b] - s[a] * s[b + 2];
-  let z = s[a] * s[b + 1] - s[a + 1] * s[b];
-  let w = 1 + d;
-  if (w < 1e-9) {
-    if (Math.abs(s[a]) < 0.9) { x = 0; y = s[a + 2]; z = -s[a + 1]; } else { x = -s[a + 2]; y = 0; z = s[a]; }
-    w = 0;
-  }
-  const len = Math.sqrt(x * x + y * y + z * z + w * w);
-  s[o] = x / len; s[o + 1] = y / len; s[o + 2] = z / len; s[o + 3] = w / len;
 }

@@ -44,18 +44,24 @@ export const AIM_CHILDREN: ReadonlyMap<HumanoidBoneName, readonly HumanoidBoneNa
  * opposite vectors it turns by 180 degrees about an axis perpendicular to a.
  */
 export function shortestArc(out: Float64Array, a: ArrayLike<number>, b: ArrayLike<number>): void {
-  const d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  let x = a[1] * b[2] - a[2] * b[1];
-  let y = a[2] * b[0] - a[0] * b[2];
-  let z = a[0] * b[1] - a[1] * b[0];
+  shortestArcAt(out, 0, a, 0, b, 0);
+}
+
+/** {@link shortestArc} on offsets: out[o..o+4] turns unit a[ao..ao+3] onto unit b[bo..bo+3]. Allocates: no. */
+export function shortestArcAt(out: Float64Array, o: number, a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number): void {
+  const ax = a[ao], ay = a[ao + 1], az = a[ao + 2], bx = b[bo], by = b[bo + 1], bz = b[bo + 2];
+  const d = ax * bx + ay * by + az * bz;
+  let x = ay * bz - az * by;
+  let y = az * bx - ax * bz;
+  let z = ax * by - ay * bx;
   let w = 1 + d;
   if (w < 1e-9) {
     // opposite: any axis perpendicular to a
-    if (Math.abs(a[0]) < 0.9) { x = 0; y = a[2]; z = -a[1]; } else { x = -a[2]; y = 0; z = a[0]; }
+    if (Math.abs(ax) < 0.9) { x = 0; y = az; z = -ay; } else { x = -az; y = 0; z = ax; }
     w = 0;
   }
   const len = Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x / len; out[1] = y / len; out[2] = z / len; out[3] = w / len;
+  out[o] = x / len; out[o + 1] = y / len; out[o + 2] = z / len; out[o + 3] = w / len;
 }
 
 /** Unit direction from joint i to joint k in a world-position array (3 per joint); false if degenerate. */
