@@ -7,9 +7,13 @@
  * in `state`, so a snapshot can copy it; everything else it holds is derived at bind time.
  */
 import type { ClipLibrary, SampledClip } from '../clip/index.ts';
+import type { Diagnostic } from '../diagnostics/index.ts';
+import type { GroundQuery } from '../ground/index.ts';
 import type { Pose } from '../pose/index.ts';
 import type { SkeletonDef } from '../skeleton/index.ts';
 import type { z } from '../zod.ts';
+
+export type { GroundQuery };
 
 /** Generator (no input) or transformer (one input pose). */
 export type ChoreographerKind = 'generator' | 'transformer';
@@ -45,6 +49,23 @@ export interface StepClock {
   frame: number;
 }
 
+/**
+ * A root-motion request (DESIGN.md section 6): a choreographer that drives the root for a
+ * while (sit: the last steps onto the seat; jump: the flight) sets `active` and the root it
+ * wants during its update, every frame it wants it. The coordinator clears it before each
+ * frame; the world applies it after the frame and hands the root back to navigation when a
+ * frame passes with no request.
+ */
+export interface RootClaim {
+  active: boolean;
+  /** Node id of the claiming choreographer. */
+  owner: string;
+  /** World position the root takes this frame (y included: a jump leaves the ground). */
+  readonly position: Float64Array;
+  /** Heading the root takes this frame, radians about +Y. */
+  heading: number;
+}
+
 /** Publishes broadcasts; they reach every choreographer and listener at the next frame. */
 export interface BroadcastSink {
   broadcast(message: Message): void;
@@ -70,6 +91,10 @@ export interface FrameContext {
   root: RootState;
   rng: RandomSource;
   readonly bus: BroadcastSink;
+  /** The ground height field (a flat plane y = 0 unless the world gives one). */
+  readonly ground: GroundQuery;
+  /** This frame's root-motion request, cleared before the frame (see {@link RootClaim}). */
+  readonly rootClaim: RootClaim;
   /** Current (smoothed) values of the pose graph's parameters, by index (see BindContext.paramIndex). */
   readonly params: Float64Array;
 }
@@ -90,6 +115,19 @@ export interface BindContext {
    * needed (it binds once and caches), never per frame.
    */
   clip(name: string): SampledClip | undefined;
+  /**
+   * Records a diagnostic the user must see (a bad message, a missing clip, no face rig).
+   * The coordinator keeps the latest ones; see Coordinator.diagnostics. Not for per-frame use
+   * in steady state: report a condition once, when it starts.
+   */
+  report(diagnostic: Diagnostic): void;
+  /** Morph target (blend shape) names of the character's model, in the order of `morphWeights`. */
+  readonly morphTargets: readonly string[];
+  /**
+   * Morph target weights in [0, 1], one per name; a face choreographer writes them and the
+   * viewer applies them. Not blended by the pose graph: the last writer wins.
+   */
+  readonly morphWeights: Float32Array;
 }
 
 /** A running choreographer instance. */
@@ -120,6 +158,13 @@ export interface ChoreographerType<P = unknown> {
   create(params: P, bind: BindContext): Choreographer;
   /** One line for the editor's palette. */
   readonly description?: string;
+  /**
+   * The messages it accepts, each with a zod schema for its data. The coordinator checks a
+   * message against it when it is sent and refuses (with a diagnostic) a type not listed or
+   * data that does not match, so a NaN or infinite target never reaches `receive`. A type
+   * without `messages` accepts anything.
+   */
+  readonly messages?: Readonly<Record<string, z.ZodType>>;
 }
 
 /** A set of choreographer types, passed in (never a module singleton). */

@@ -14,8 +14,10 @@ import {
 import { JsSampledClip, type ClipLibrary, type SampledClip } from '../clip/index.ts';
 
 import type { SkeletonDef } from '../skeleton/index.ts';
+import { diagnostic, type Diagnostic } from '../diagnostics/index.ts';
+import { flatGround, type GroundQuery } from '../ground/index.ts';
 import { computeShares, createShareState, type CompiledGraph, type ShareState } from '../posegraph/index.ts';
-import type { Choreographer, FrameContext, Message, RandomSource, RootState, StepClock } from './choreographer.ts';
+import type { AnyChoreographerType, Choreographer, FrameContext, Message, RandomSource, RootClaim, RootState, StepClock } from './choreographer.ts';
 import type { PoseFilter, PoseNodeRegistry, PoseProbe } from './pose-node-types.ts';
 import { createMessageBus, type MessageBus } from './message-bus.ts';
 import { copyPlainState } from './plain-state.ts';
@@ -31,7 +33,14 @@ export interface CoordinatorOptions {
    * kernel when omitted.
    */
   readonly arena?: WasmPoseArena;
+  /** The ground under the character (default: the plane y = 0). */
+  readonly ground?: GroundQuery;
+  /** Morph target names of the character's model (default none). */
+  readonly morphTargets?: readonly string[];
 }
+
+/** How many diagnostics a coordinator keeps (the latest ones). */
+export const MAX_COORDINATOR_DIAGNOSTICS = 64;
 
 /** Bytes of arena a coordinator over `plan` needs (poses and bound blend layouts), rounded up. */
 export function coordinatorArenaBytes(plan: CompiledGraph): number {
@@ -71,8 +80,20 @@ export interface Coordinator {
   getParam(name: string): number;
   getParamTarget(name: string): number;
   choreographerIds(): readonly string[];
-  /** Queues a message for one choreographer (delivered next frame); false for an unknown id. */
+  /**
+   * Queues a message for one choreographer (delivered next frame). False, with a diagnostic,
+   * for an unknown id or a message its type's schema refuses (so NaN never reaches a joint).
+   */
   send(choreographerId: string, message: Message): boolean;
+  /** This frame's root-motion request (active when a choreographer drives the root). */
+  readonly rootClaim: RootClaim;
+  /** Morph target names and the weights the face choreographer writes (see BindContext). */
+  readonly morphTargets: readonly string[];
+  readonly morphWeights: Float32Array;
+  /** The latest diagnostics choreographers reported (at most MAX_COORDINATOR_DIAGNOSTICS), oldest first. */
+  diagnostics(): readonly Diagnostic[];
+  /** Empties the diagnostics list. */
+  clearDiagnostics(): void;
   /** Publishes a broadcast from outside (delivered next frame to every choreographer). */
   broadcast(message: Message): void;
   /** Listens to every broadcast as it is delivered; returns the unsubscribe function. */
@@ -121,6 +142,11 @@ class PoseCoordinator implements Coordinator {
   private readonly ctx: FrameContext;
   private readonly clips: ClipLibrary;
   private readonly sampled = new Map<string, SampledClip>();
+  private readonly chorTypes: AnyChoreographerType[];
+  private readonly reported: Diagnostic[] = [];
+  readonly rootClaim: RootClaim;
+  readonly morphTargets: readonly string[];
+  readonly morphWeights: Float32Array;
 
   constructor(plan: CompiledGraph, options: CoordinatorOptions) {
     const { registry, skeleton, clips, arena } = options;
@@ -136,15 +162,22 @@ class PoseCoordinator implements Coordinator {
     // The output reads its input's slot: the final pose is that slot, with no copy.
     this.finalPose = this.slots[plan.outputSlot];
     this.refValid = new Uint8Array(plan.blends.length);
-    this.chors = plan.choreographers.map((c) => {
+    this.morphTargets = [...(options.morphTargets ?? [])];
+    this.morphWeights = new Float32Array(this.morphTargets.length);
+    this.rootClaim = { active: false, owner: '', position: new Float64Array(3), heading: 0 };
+    this.chorTypes = plan.choreographers.map((c) => {
       const type = registry.choreographers.get(c.type);
       if (!type) throw new Error(`[coordinator] unknown choreographer type "${c.type}"`);
-      return type.create(c.params, {
-        skeleton, clips, mask: c.mask, id: c.nodeId,
-        paramIndex: (name) => plan.params.names.indexOf(name),
-        clip: (name) => this.sampledClip(name),
-      });
+      return type;
     });
+    this.chors = plan.choreographers.map((c, i) => this.chorTypes[i].create(c.params, {
+      skeleton, clips, mask: c.mask, id: c.nodeId,
+      paramIndex: (name) => plan.params.names.indexOf(name),
+      clip: (name) => this.sampledClip(name),
+      report: (d) => this.report(d),
+      morphTargets: this.morphTargets,
+      morphWeights: this.morphWeights,
+    }));
     this.filters = plan.filters.map((f) => {
       const type = registry.filters.get(f.type);
       if (!type) throw new Error(`[coordinator] unknown filter type "${f.type}"`);
@@ -173,11 +206,27 @@ class PoseCoordinator implements Coordinator {
       root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 },
       rng: { next: () => 0 },
       bus: this.bus,
+      ground: options.ground ?? flatGround,
+      rootClaim: this.rootClaim,
     };
     // Weights and shares follow the parameters; compute them once now, since a graph with
     // constant weights (or no parameters at all) never sees a parameter change.
     this.evaluateWeights();
     computeShares(plan, this.weights, this.shares);
+  }
+
+  /** Keeps a diagnostic, dropping the oldest beyond the cap. */
+  private report(d: Diagnostic): void {
+    if (this.reported.length >= MAX_COORDINATOR_DIAGNOSTICS) this.reported.shift();
+    this.reported.push(d);
+  }
+
+  diagnostics(): readonly Diagnostic[] {
+    return this.reported;
+  }
+
+  clearDiagnostics(): void {
+    this.reported.length = 0;
   }
 
   /** The sampled clip `name` for this coordinator's kernel, made once per name. */
@@ -225,6 +274,7 @@ class PoseCoordinator implements Coordinator {
   update(step: StepClock, root: RootState, rng: RandomSource): Pose {
     const ctx = this.ctx, plan = this.plan, slots = this.slots, shares = this.shares;
     ctx.dt = step.dt; ctx.time = step.time; ctx.frame = step.frame; ctx.root = root; ctx.rng = rng;
+    this.rootClaim.active = false;
     this.deliver();
     const nParams = this.nParams;
     if (nParams > 0) {
@@ -326,6 +376,22 @@ class PoseCoordinator implements Coordinator {
   send(id: string, message: Message): boolean {
     const c = this.chorIndex.get(id);
     if (c === undefined) return false;
+    const schemas = this.chorTypes[c].messages;
+    if (schemas !== undefined) {
+      const path = ['nodes', id, 'messages', String(message.type)];
+      const schema = Object.hasOwn(schemas, message.type) ? schemas[message.type] : undefined;
+      if (schema === undefined) {
+        this.report(diagnostic('choreographer/unknown-message', path, `"${id}" (${this.chorTypes[c].type}) does not accept "${message.type}"; it accepts ${Object.keys(schemas).join(', ')}.`));
+        return false;
+      }
+      const parsed = schema.safeParse(message.data ?? {});
+      if (!parsed.success) {
+        const issue = parsed.error.issues[0];
+        this.report(diagnostic('choreographer/bad-message', [...path, ...(issue?.path ?? []).map(String)], `"${message.type}" to "${id}" was refused: ${issue?.message ?? 'invalid data'}.`));
+        return false;
+      }
+      message = { type: message.type, data: parsed.data };
+    }
     this.bus.queue(c, message);
     return true;
   }

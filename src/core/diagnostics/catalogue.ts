@@ -130,6 +130,13 @@ export const DIAGNOSTIC_CATALOGUE = {
   'fbx/no-bones': { severity: 'error', title: 'The FBX file has no bones, so no skeleton to import' },
   'fbx/units': { severity: 'info', title: 'The unit scale read from the FBX file' },
   'fbx/textures-skipped': { severity: 'info', title: 'Textures and images in the FBX file were not loaded (import reads the skeleton and clips)' },
+  // choreographers at run time (src/core/coordinator, src/choreographers)
+  'choreographer/unknown-message': { severity: 'warning', title: 'A message type the choreographer does not accept was refused' },
+  'choreographer/bad-message': { severity: 'warning', title: 'A message whose data does not match its schema (a NaN or infinite target, a wrong type) was refused' },
+  'choreographer/unknown-clip': { severity: 'warning', title: 'A clip is not in the character\'s library; the choreographer reports failure' },
+  'choreographer/no-face-rig': { severity: 'info', title: 'The character has no face rig (no jaw, eyes or expression morph targets); the face choreographer does nothing' },
+  'choreographer/missing-joints': { severity: 'warning', title: 'The skeleton lacks joints a choreographer needs; it passes its input through' },
+  'choreographer/physics-unavailable': { severity: 'warning', title: 'The physics engine was not given to the registry; the physical reaction passes its input through' },
 } as const satisfies Record<string, { severity: Severity; title: string }>;
 
 /** A code from the catalogue. */

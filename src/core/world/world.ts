@@ -5,7 +5,7 @@
  * extend this world rather than build another.
  */
 import type { ClipLibrary } from '../clip/index.ts';
-import { coordinatorArenaBytes, createCoordinator, type Coordinator, type CoordinatorSnapshot, type PoseNodeRegistry, type RootState, type StepClock } from '../coordinator/index.ts';
+import { coordinatorArenaBytes, createCoordinator, type Coordinator, type CoordinatorSnapshot, type GroundQuery, type PoseNodeRegistry, type RootClaim, type RootState, type StepClock } from '../coordinator/index.ts';
 import { createSceneNavigation, type NavSnapshot, type SceneNavigation, type SceneNavigationOptions } from '../nav/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
 import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
@@ -31,6 +31,10 @@ export interface WorldEnv {
    * and layer options.
    */
   readonly navigation?: SceneNavigationOptions;
+  /** The ground height field choreographers sample for leg IK (default: the plane y = 0). */
+  readonly ground?: GroundQuery;
+  /** Morph target names of each character type's model, by type id (for the face choreographer). */
+  readonly morphTargets?: Readonly<Record<string, readonly string[]>>;
 }
 
 /** One character in the world. */
@@ -96,6 +100,22 @@ function unknownType(typeId: string): never {
 }
 
 /**
+ * Moves a root where a choreographer's root-motion request puts it, with the velocity and
+ * angular velocity that move implies. Allocates: no.
+ */
+function applyRootClaim(root: RootState, claim: RootClaim, dt: number): void {
+  const p = root.position, v = root.velocity, q = claim.position;
+  for (let k = 0; k < 3; k++) {
+    v[k] = (q[k] - p[k]) / dt;
+    p[k] = q[k];
+  }
+  let turn = claim.heading - root.heading;
+  if (turn >= Math.PI || turn < -Math.PI) turn -= 2 * Math.PI * Math.floor((turn + Math.PI) / (2 * Math.PI));
+  root.angularVelocity = turn / dt;
+  root.heading = claim.heading;
+}
+
+/**
  * Builds a world from a scene. The scene is validated first; an invalid scene is a
  * programmer error here (validate with validateScene and show its diagnostics before).
  */
@@ -139,7 +159,9 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
   const characters: WorldCharacter[] = sorted
     .map((c) => {
       const type = bindType(c.type, c.height);
-      const coordinator = createCoordinator(type.plan, { registry: env.registry, skeleton: type.skeleton, clips: env.clips, arena });
+      const coordinator = createCoordinator(type.plan, {
+        registry: env.registry, skeleton: type.skeleton, clips: env.clips, arena, ground: env.ground, morphTargets: env.morphTargets?.[c.type],
+      });
       for (const [name, value] of Object.entries(c.params ?? {})) coordinator.setParamNow(name, value);
       const n = type.skeleton.parents.length;
       return {
@@ -181,6 +203,8 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
         for (let i = 0; i < characters.length; i++) {
           const c = characters[i];
           c.coordinator.update(clock, c.root, c.rng);
+          const claim = c.coordinator.rootClaim;
+          if (claim.active) applyRootClaim(c.root, claim, dt);
         }
         frame++;
       }
