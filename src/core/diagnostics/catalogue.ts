@@ -137,6 +137,13 @@ export const DIAGNOSTIC_CATALOGUE = {
   'choreographer/no-face-rig': { severity: 'info', title: 'The character has no face rig (no jaw, eyes or expression morph targets); the face choreographer does nothing' },
   'choreographer/missing-joints': { severity: 'warning', title: 'The skeleton lacks joints a choreographer needs; it passes its input through' },
   'choreographer/physics-unavailable': { severity: 'warning', title: 'The physics engine was not given to the registry; the physical reaction passes its input through' },
+  // capability bindings of a character type (src/core/character)
+  'capability/unknown': { severity: 'warning', title: 'The character has no capability of that name' },
+  'capability/bad-argument': { severity: 'warning', title: 'A capability argument is missing or of the wrong type' },
+  'capability/unknown-node': { severity: 'error', title: 'A capability binding names a choreographer node the pose graph does not have' },
+  'capability/unknown-message': { severity: 'error', title: 'A capability binding sends a message its choreographer does not accept' },
+  'capability/unknown-param': { severity: 'error', title: 'A capability binding moves a parameter the pose graph does not have' },
+  'capability/unknown-arg': { severity: 'error', title: 'A capability binding uses an argument it does not declare' },
 } as const satisfies Record<string, { severity: Severity; title: string }>;
 
 /** A code from the catalogue. */

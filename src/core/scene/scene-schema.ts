@@ -5,6 +5,7 @@
  * source of its types. Unknown fields are errors, not silently dropped.
  */
 import { CharacterNavSchema, NavEnvironmentSchema } from '../nav/index.ts';
+import { CapabilityBindingsSchema } from '../character/index.ts';
 import { PoseGraphSchema } from '../posegraph/index.ts';
 import { z } from '../zod.ts';
 
@@ -26,6 +27,8 @@ export const CharacterTypeSchema = z.strictObject({
   id: Id,
   skeleton: SkeletonSourceSchema,
   posegraph: PoseGraphSchema,
+  /** How Body capabilities drive the pose graph (src/core/character). */
+  capabilities: CapabilityBindingsSchema.optional(),
 });
 
 /** A placed character. */

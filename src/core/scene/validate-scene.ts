@@ -4,6 +4,7 @@
  */
 import { diagnostic, hasErrors, type Diagnostic } from '../diagnostics/index.ts';
 import type { PoseNodeRegistry } from '../coordinator/index.ts';
+import { validateCapabilities } from '../character/index.ts';
 import { validatePoseGraph } from '../posegraph/index.ts';
 import { createReferenceHumanoid, type SkeletonDef } from '../skeleton/index.ts';
 import { SceneSchema, type CharacterTypeDef, type SceneDef } from './scene-schema.ts';
@@ -38,6 +39,9 @@ export function validateScene(input: unknown, registry: PoseNodeRegistry): Scene
     typeIds.add(type.id);
     const graph = validatePoseGraph(type.posegraph, registry, skeletonForType(type));
     for (const d of graph.diagnostics) diagnostics.push({ ...d, path: ['characterTypes', i, 'posegraph', ...d.path] });
+    if (graph.ok && type.capabilities) {
+      for (const d of validateCapabilities(type.capabilities, graph.graph, registry)) diagnostics.push({ ...d, path: ['characterTypes', i, ...d.path] });
+    }
   });
   const ids = new Set<string>();
   scene.characters.forEach((c, i) => {
