@@ -18,9 +18,15 @@ export type CapabilityOutcome = 'idle' | 'running' | 'success' | 'failure';
 interface Active {
   readonly binding: CapabilityBinding;
   readonly args: CapabilityArgs;
-  /** Per reaction: 1 once it has fired. */
+  /**
+   * Per reaction: 0 not yet armed, 1 armed, 2 fired. A status reaction arms once the status
+   * has been seen to differ from the one it waits for, so a status left over from the last
+   * request (sit's "done" when StandUp follows SitDown) does not fire it at once.
+   */
   readonly fired: Uint8Array;
   outcome: CapabilityOutcome;
+  /** True once the report choreographer was seen in a status that is neither success nor failure. */
+  reportArmed: boolean;
 }
 
 /** Replaces every "$arg" string in `value` by the argument's value. */
@@ -64,7 +70,7 @@ export class CapabilityRunner {
     for (const [arg, type] of Object.entries(binding.args)) {
       if (!argMatches(type, args[arg])) return [diagnostic('capability/bad-argument', ['capabilities', name, 'args', arg], `"${name}" needs ${arg} as a ${type}`)];
     }
-    const entry: Active = { binding, args, fired: new Uint8Array(binding.on.length), outcome: 'running' };
+    const entry: Active = { binding, args, fired: new Uint8Array(binding.on.length), outcome: 'running', reportArmed: false };
     this.active.set(name, entry);
     return this.run(binding.start, args, ['capabilities', name, 'start']);
   }
@@ -89,16 +95,19 @@ export class CapabilityRunner {
       const b = entry.binding;
       for (let i = 0; i < b.on.length; i++) {
         const r = b.on[i];
-        if (entry.fired[i] === 1 || !('status' in r)) continue;
-        if (this.coordinator.status(r.status.node) === r.status.is) {
-          entry.fired[i] = 1;
+        if (entry.fired[i] === 2 || !('status' in r)) continue;
+        const matches = this.coordinator.status(r.status.node) === r.status.is;
+        if (!matches) entry.fired[i] = 1;
+        else if (entry.fired[i] === 1) {
+          entry.fired[i] = 2;
           this.run(r.do, entry.args, []);
         }
       }
       if (b.report !== undefined && entry.outcome === 'running') {
-        const s = this.coordinator.status(b.report);
-        if (s !== undefined && b.succeedOn.includes(s)) entry.outcome = 'success';
-        else if (s !== undefined && b.failOn.includes(s)) entry.outcome = 'failure';
+        const s = this.coordinator.status(b.report) ?? '';
+        const succeeded = b.succeedOn.includes(s), failed = b.failOn.includes(s);
+        if (!succeeded && !failed) entry.reportArmed = true;
+        else if (entry.reportArmed) entry.outcome = succeeded ? 'success' : 'failure';
       }
     }
   }
@@ -113,8 +122,8 @@ export class CapabilityRunner {
       const on = entry.binding.on;
       for (let i = 0; i < on.length; i++) {
         const r = on[i];
-        if (entry.fired[i] === 0 && 'broadcast' in r && r.broadcast === m.type) {
-          entry.fired[i] = 1;
+        if (entry.fired[i] !== 2 && 'broadcast' in r && r.broadcast === m.type) {
+          entry.fired[i] = 2;
           this.run(r.do, entry.args, []);
         }
       }
