@@ -1,0 +1,2 @@
+/** Inverse kinematics shared by choreographers and asset tools: the analytic two-bone solver. */
+export * from './two-bone.ts';
