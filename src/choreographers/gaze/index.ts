@@ -1,0 +1,3 @@
+/** The gaze choreographer. */
+export * from './gaze-params.ts';
+export * from './gaze.ts';
