@@ -13,6 +13,7 @@ export type { BoneKind, BoneNameEntry, ParsedBoneName } from './bone-names.ts';
 export { estimateBodyFrame, frameToCanonical, axisName } from './body-frame.ts';
 export type { BodyFrame, BoneIndices } from './body-frame.ts';
 export { createRig } from './rig.ts';
+export { readMorphTargetNames, readVrmExpressionNames } from './morph-targets.ts';
 export type { Rig } from './rig.ts';
 export { CORE_BONES, DEFAULT_IMPORT_OPTIONS } from './types.ts';
 export type {

@@ -1,0 +1,2 @@
+/** The gesture choreographer. */
+export * from './gesture.ts';

@@ -1,0 +1,2 @@
+/** The jump choreographer. */
+export * from './jump.ts';

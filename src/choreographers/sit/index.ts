@@ -1,0 +1,2 @@
+/** The sit choreographer. */
+export * from './sit.ts';
