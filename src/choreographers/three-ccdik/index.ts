@@ -1,0 +1,2 @@
+/** The three.js CCDIKSolver adapter choreographer. */
+export * from './three-ccdik.ts';
