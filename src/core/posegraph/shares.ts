@@ -21,7 +21,7 @@ export interface ShareState {
   readonly dep: Float32Array;
   /** Provenance share per choreographer (plan order) and joint, over its own joints. */
   readonly choreographer: Float32Array;
-  /** 1 where a choreographer's dependency share is below the LOD threshold on every joint it owns. */
+  /** 1 where a choreographer's dependency share is below the LOD threshold on every joint it owns (never for one that owns none). */
   readonly bypassed: Uint8Array;
 }
 
@@ -77,9 +77,15 @@ export function computeShares(plan: CompiledGraph, weights: Float64Array, state:
   for (let c = 0; c < plan.choreographers.length; c++) {
     const ch = plan.choreographers[c];
     const so = ch.slot * n;
-    let max = 0;
-    for (let j = 0; j < n; j++) if (ch.mask[j] === 1 && dep[so + j] > max) max = dep[so + j];
-    state.bypassed[c] = max < threshold ? 1 : 0;
+    let max = 0, owns = 0;
+    for (let j = 0; j < n; j++) {
+      if (ch.mask[j] !== 1) continue;
+      owns = 1;
+      if (dep[so + j] > max) max = dep[so + j];
+    }
+    // A choreographer that owns no joints (a face driving only morph weights) is never
+    // bypassed: its output is not a pose, so no share of the pose measures it.
+    state.bypassed[c] = owns === 1 && max < threshold ? 1 : 0;
   }
 }
 
