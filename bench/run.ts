@@ -6,6 +6,7 @@ const BENCHES: Record<string, () => Promise<{ run(args: string[]): Promise<void>
   blend: () => import('./blend.ts'),
   navmesh: () => import('./navmesh.ts'),
   crowd: () => import('./crowd.ts'),
+  choreographers: () => import('./choreographers.ts'),
 };
 
 const [benchName, ...args] = process.argv.slice(2);
