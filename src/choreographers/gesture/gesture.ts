@@ -24,7 +24,7 @@ import { diagnostic } from '../../core/diagnostics/index.ts';
 import { createPose, setRestPose, type Pose } from '../../core/pose/index.ts';
 import { maskJointList, namedMask } from '../../core/skeleton/index.ts';
 import { z } from '../../core/zod.ts';
-import { copyJointsOut, maxAngleDeg, slerpPoses } from './pose-blend.ts';
+import { copyJointsOut, crossfadeStep, XF_DT, XF_FADE_TIME, XF_MAX_RATE_DEG_S, XF_SIZE } from '../../core/pose/index.ts';
 
 /** Parameters of a gesture node. */
 export const GestureParamsSchema = z.strictObject({
@@ -122,8 +122,8 @@ class Gesture implements Choreographer {
   private readonly rest: SampledClip | null;
   private readonly poseA: Pose;
   private readonly poseB: Pose;
-  private readonly num = new Float64Array(1);
-  private readonly w = new Float64Array(1);
+  /** Scratch for crossfadeStep. */
+  private readonly xf = new Float64Array(XF_SIZE);
   /** The fade in and fade out of the next crossfade, set before start() or toRest(). */
   private readonly fades = new Float64Array(2);
   private readonly at = { time: 0 };
@@ -170,22 +170,14 @@ class Gesture implements Choreographer {
   }
 
   update(frame: FrameContext, shadow: Pose): void {
-    const s = this.state, num = this.num, n = s.num;
+    const s = this.state, n = s.num;
     this.sampleSource(s.b, B, this.poseB);
     const blending = n[G_PROGRESS] < 1;
     if (blending) {
       this.sampleSource(s.a, A, this.poseA);
-      // progress at the requested rate, but never let the weight alone turn a joint by more
-      // than the blend rate allows this frame (smoothstep's slope is at most 1.5)
-      let dp = frame.dt / (n[G_FADE_TIME] > 1e-4 ? n[G_FADE_TIME] : 1e-4);
-      maxAngleDeg(this.poseA, this.poseB, this.joints, num);
-      const limit = num[0] > 1e-6 ? (this.params.maxBlendRateDegS * frame.dt) / (1.5 * num[0]) : 1;
-      if (dp > limit) dp = limit;
-      const p = n[G_PROGRESS] + dp >= 1 ? 1 : n[G_PROGRESS] + dp;
-      n[G_PROGRESS] = p;
-      n[G_WEIGHT] = p * p * (3 - 2 * p);
-      this.w[0] = n[G_WEIGHT];
-      slerpPoses(shadow, this.poseA, this.poseB, this.joints, this.w);
+      const xf = this.xf;
+      xf[XF_DT] = frame.dt; xf[XF_FADE_TIME] = n[G_FADE_TIME]; xf[XF_MAX_RATE_DEG_S] = this.params.maxBlendRateDegS;
+      crossfadeStep(shadow, this.poseA, this.poseB, this.joints, n, G_PROGRESS, G_WEIGHT, xf);
     } else {
       n[G_WEIGHT] = 1;
       copyJointsOut(shadow.t, shadow.r, this.poseB, this.joints);

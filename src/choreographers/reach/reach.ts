@@ -60,6 +60,11 @@ export interface ReachState {
   status: ReachStatus;
 }
 
+/** Sweeps before the stall test may end a frame's CCD early. */
+const STALL_MIN_SWEEPS = 16;
+/** A sweep that brings the hand less than this much closer (metres) counts as a stall. */
+const STALL_EPSILON = 2e-6;
+
 class Reach implements Choreographer {
   readonly state: ReachState = {
     active: false, releasing: false, restart: false, target: new Float64Array(3), q: new Float64Array(12),
@@ -218,10 +223,15 @@ class Reach implements Choreographer {
   /** Up to `count` CCD sweeps on `work`; true when it ends within tolerance. */
   private sweeps(chain: ArmChain, shadow: Pose, count: number): boolean {
     const v = this.v, pos = this.pos, work = this.work, q = this.q, e3 = 3 * this.n, tol = this.params.tolerance;
+    let last = Infinity;
     for (let it = 0; it < count; it++) {
       this.fk(chain, shadow, work);
       this.targetError();
       if (v[13] <= tol) return true;
+      // Stalled (a target out of range, or one the limits keep away): more sweeps would not
+      // bring the hand closer, so stop rather than spend the rest of the iterations.
+      if (it >= STALL_MIN_SWEEPS && last - v[13] < STALL_EPSILON) return false;
+      last = v[13];
       for (let i = this.n - 1; i >= 0; i--) {
         this.fk(chain, shadow, work);
         this.targetError();

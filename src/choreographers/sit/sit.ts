@@ -24,7 +24,7 @@ import { diagnostic } from '../../core/diagnostics/index.ts';
 import { createPose, setRestPose, type Pose } from '../../core/pose/index.ts';
 import { computeWorldTransforms, maskJointList, namedMask } from '../../core/skeleton/index.ts';
 import { z } from '../../core/zod.ts';
-import { copyJointsOut, maxAngleDeg, slerpPoses } from './pose-blend.ts';
+import { copyJointsOut, crossfadeStep, XF_DT, XF_FADE_TIME, XF_MAX_RATE_DEG_S, XF_SIZE } from '../../core/pose/index.ts';
 
 /** Parameters of a sit node. */
 export const SitParamsSchema = z.strictObject({
@@ -105,8 +105,8 @@ class Sit implements Choreographer {
   private readonly geo: Geometry;
   private readonly poseA: Pose;
   private readonly poseB: Pose;
-  private readonly num = new Float64Array(1);
-  private readonly w = new Float64Array(1);
+  /** Scratch for crossfadeStep. */
+  private readonly xf = new Float64Array(XF_SIZE);
   private readonly at = { time: 0 };
 
   constructor(private readonly params: SitParams, private readonly bind: BindContext) {
@@ -186,15 +186,9 @@ class Sit implements Choreographer {
     if (n[S_PROGRESS] < 1) {
       this.poseA.t.set(s.holdT);
       this.poseA.r.set(s.holdR);
-      let dp = frame.dt / (this.params.blendTime > 1e-4 ? this.params.blendTime : 1e-4);
-      maxAngleDeg(this.poseA, this.poseB, this.joints, this.num);
-      const limit = this.num[0] > 1e-6 ? (this.params.maxBlendRateDegS * frame.dt) / (1.5 * this.num[0]) : 1;
-      if (dp > limit) dp = limit;
-      const p = n[S_PROGRESS] + dp >= 1 ? 1 : n[S_PROGRESS] + dp;
-      n[S_PROGRESS] = p;
-      n[S_WEIGHT] = p * p * (3 - 2 * p);
-      this.w[0] = n[S_WEIGHT];
-      slerpPoses(shadow, this.poseA, this.poseB, this.joints, this.w);
+      const xf = this.xf;
+      xf[XF_DT] = frame.dt; xf[XF_FADE_TIME] = this.params.blendTime; xf[XF_MAX_RATE_DEG_S] = this.params.maxBlendRateDegS;
+      crossfadeStep(shadow, this.poseA, this.poseB, this.joints, n, S_PROGRESS, S_WEIGHT, xf);
     } else {
       n[S_WEIGHT] = 1;
       copyJointsOut(shadow.t, shadow.r, this.poseB, this.joints);

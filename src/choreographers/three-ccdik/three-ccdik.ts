@@ -10,7 +10,8 @@
  * solver's own) rises to 1 over fadeTime after `reachFor` and falls back to 0 after `stop`;
  * at 0 the input passes through untouched. Status: "idle", "reaching".
  */
-import { Bone, BufferGeometry, Object3D, Skeleton, SkinnedMesh, Vector3 } from 'three';
+import { Bone, BufferGeometry, Skeleton, SkinnedMesh, Vector3 } from 'three';
+import { createThreeBones } from '../three-bones/index.ts';
 import { CCDIKSolver, type IK } from 'three/examples/jsm/animation/CCDIKSolver.js';
 import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
@@ -62,19 +63,8 @@ function isFinite3(p: unknown): p is [number, number, number] {
 /** A SkinnedMesh with one bone per joint and a target bone at the end of the bone list. */
 function createRig(skeleton: SkeletonDef): { mesh: SkinnedMesh; bones: Bone[]; target: Bone } {
   const mesh = new SkinnedMesh(new BufferGeometry());
-  const container = new Object3D();
+  const { root: container, bones } = createThreeBones(skeleton);
   mesh.add(container);
-  const bones: Bone[] = [];
-  for (let j = 0; j < skeleton.parents.length; j++) {
-    const bone = new Bone();
-    bone.name = skeleton.jointNames[j];
-    const t = skeleton.restT, r = skeleton.restR;
-    bone.position.set(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
-    bone.quaternion.set(r[4 * j], r[4 * j + 1], r[4 * j + 2], r[4 * j + 3]);
-    const p = skeleton.parents[j];
-    (p >= 0 ? bones[p] : container).add(bone);
-    bones.push(bone);
-  }
   const target = new Bone();
   target.name = '__ikTarget';
   mesh.add(target);

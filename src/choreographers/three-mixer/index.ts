@@ -1,3 +1,4 @@
 /** The three.js AnimationMixer adapter choreographer. */
 export * from './three-mixer.ts';
-export { createThreeBones, toThreeClip, type ThreeBones } from './three-clips.ts';
+export { toThreeClip } from './three-clips.ts';
+export { createThreeBones, type ThreeBones } from '../three-bones/index.ts';

@@ -4,34 +4,9 @@
  * (QuaternionKeyframeTrack on `<bone>.quaternion`, VectorKeyframeTrack on `<bone>.position`).
  * Bind-time only: allocates.
  */
-import { AnimationClip, Bone, Object3D, QuaternionKeyframeTrack, VectorKeyframeTrack, type KeyframeTrack } from 'three';
+import { AnimationClip, QuaternionKeyframeTrack, VectorKeyframeTrack, type KeyframeTrack } from 'three';
 import type { ClipDef } from '../../core/clip/index.ts';
 import type { SkeletonDef } from '../../core/skeleton/index.ts';
-
-/** One THREE.Bone per joint (same order), the roots under one container object. */
-export interface ThreeBones {
-  readonly root: Object3D;
-  readonly bones: Bone[];
-}
-
-/** The bone hierarchy of `skeleton` at its rest pose. */
-export function createThreeBones(skeleton: SkeletonDef): ThreeBones {
-  const root = new Object3D();
-  root.name = '__skeletonRoot';
-  const bones: Bone[] = [];
-  for (let j = 0; j < skeleton.parents.length; j++) {
-    const bone = new Bone();
-    bone.name = skeleton.jointNames[j];
-    const t = skeleton.restT, r = skeleton.restR;
-    bone.position.set(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
-    bone.quaternion.set(r[4 * j], r[4 * j + 1], r[4 * j + 2], r[4 * j + 3]);
-    const p = skeleton.parents[j];
-    (p >= 0 ? bones[p] : root).add(bone);
-    bones.push(bone);
-  }
-  root.updateMatrixWorld(true);
-  return { root, bones };
-}
 
 /**
  * The three.js clip for `clip` on `skeleton`: one track per channel whose joint the skeleton

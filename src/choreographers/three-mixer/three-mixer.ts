@@ -22,7 +22,8 @@ import { diagnostic } from '../../core/diagnostics/index.ts';
 import type { Pose } from '../../core/pose/index.ts';
 import { namedMask } from '../../core/skeleton/index.ts';
 import { z } from '../../core/zod.ts';
-import { createThreeBones, toThreeClip } from './three-clips.ts';
+import { createThreeBones } from '../three-bones/index.ts';
+import { toThreeClip } from './three-clips.ts';
 
 /** Parameters of a three.js mixer node. */
 export const ThreeMixerParamsSchema = z.strictObject({

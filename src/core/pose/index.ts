@@ -4,3 +4,4 @@ export * from './blend.ts';
 export * from './karcher.ts';
 export * from './smoothing.ts';
 export * from './wasm/index.ts';
+export * from './crossfade.ts';
