@@ -6,7 +6,8 @@
  *
  * Each choreographer runs in the smallest graph that exercises it, kept busy the whole time:
  * locomotion walks a circle; gesture, sit and jump repeat their motion; gaze and reach follow
- * moving targets over an idle clip; the ragdoll takes a push every 2 s. For a transformer the
+ * moving targets over an idle clip (reach-far: a target out of range, the CCD's worst case);
+ * the ragdoll takes a push every 2 s. For a transformer the
  * row's usPerChar is its graph's cost minus the cost of the same graph without it (the
  * `idle` row), and graphUsPerChar is the whole. Each size is timed in R rounds of F frames
  * after a warm-up; the fastest round is kept (interference only ever adds time).
@@ -111,6 +112,10 @@ const CASES: readonly Case[] = [
     },
   },
   {
+    name: 'reach-far', graph: overIdle('reach', 'reach'), overIdle: true,
+    drive(c, i, f) { if (f === 0) c.coordinator.send('reach', { type: 'reachFor', data: { target: around(c, -0.5, 1.2, 3) } }); },
+  },
+  {
     name: 'physicalReaction', graph: overIdle('ragdoll', 'physicalReaction'), overIdle: true,
     drive(c, i, f) {
       if ((f + i * 17) % 120 !== 0) return;
@@ -124,7 +129,11 @@ const CASES: readonly Case[] = [
       const co = c.coordinator;
       if (f === 0) { co.setParamNow('wz', 0.999); co.setParamNow('wr', 0.999); co.setParamNow('wg', 0.5); }
       if ((f + i) % 15 === 0) co.send('gaze', { type: 'gazeAt', data: { target: around(c, 1.5, 1.6, 1.5) } });
-      if ((f + i) % 30 === 0) co.send('reach', { type: 'reachFor', data: { target: around(c, -0.3, 1.15, 0.45) } });
+      if ((f + i) % 30 === 0) {
+        // 0.45 m ahead and 0.3 m to the right of the walking character, at chest height.
+        const s = Math.sin(c.root.heading), k = Math.cos(c.root.heading);
+        co.send('reach', { type: 'reachFor', data: { target: around(c, 0.45 * s - 0.3 * k, 1.15, 0.45 * k + 0.3 * s) } });
+      }
       if ((f + i * 7) % 300 === 0) co.send('gesture', { type: 'play', data: { clip: 'wave' } });
     },
   },

@@ -18,15 +18,9 @@ export type CapabilityOutcome = 'idle' | 'running' | 'success' | 'failure';
 interface Active {
   readonly binding: CapabilityBinding;
   readonly args: CapabilityArgs;
-  /**
-   * Per reaction: 0 not yet armed, 1 armed, 2 fired. A status reaction arms once the status
-   * has been seen to differ from the one it waits for, so a status left over from the last
-   * request (sit's "done" when StandUp follows SitDown) does not fire it at once.
-   */
+  /** Per reaction: 1 once it has fired. */
   readonly fired: Uint8Array;
   outcome: CapabilityOutcome;
-  /** True once the report choreographer was seen in a status that is neither success nor failure. */
-  reportArmed: boolean;
 }
 
 /** Replaces every "$arg" string in `value` by the argument's value. */
@@ -70,7 +64,7 @@ export class CapabilityRunner {
     for (const [arg, type] of Object.entries(binding.args)) {
       if (!argMatches(type, args[arg])) return [diagnostic('capability/bad-argument', ['capabilities', name, 'args', arg], `"${name}" needs ${arg} as a ${type}`)];
     }
-    const entry: Active = { binding, args, fired: new Uint8Array(binding.on.length), outcome: 'running', reportArmed: false };
+    const entry: Active = { binding, args, fired: new Uint8Array(binding.on.length), outcome: 'running' };
     this.active.set(name, entry);
     return this.run(binding.start, args, ['capabilities', name, 'start']);
   }
@@ -89,25 +83,27 @@ export class CapabilityRunner {
     return this.active.get(name)?.outcome ?? 'idle';
   }
 
-  /** Checks status reactions and outcomes; call after each coordinator update. */
+  /**
+   * Checks status reactions and outcomes. Call it after each coordinator update, never
+   * between a start and the next update: the start's messages are delivered (and the
+   * choreographer's status moves on) during that update, and a status left over from an
+   * earlier request (sit's "done" when StandUp follows SitDown) would otherwise count.
+   */
   update(): void {
     for (const entry of this.active.values()) {
       const b = entry.binding;
       for (let i = 0; i < b.on.length; i++) {
         const r = b.on[i];
-        if (entry.fired[i] === 2 || !('status' in r)) continue;
-        const matches = this.coordinator.status(r.status.node) === r.status.is;
-        if (!matches) entry.fired[i] = 1;
-        else if (entry.fired[i] === 1) {
-          entry.fired[i] = 2;
+        if (entry.fired[i] === 1 || !('status' in r)) continue;
+        if (this.coordinator.status(r.status.node) === r.status.is) {
+          entry.fired[i] = 1;
           this.run(r.do, entry.args, []);
         }
       }
       if (b.report !== undefined && entry.outcome === 'running') {
         const s = this.coordinator.status(b.report) ?? '';
-        const succeeded = b.succeedOn.includes(s), failed = b.failOn.includes(s);
-        if (!succeeded && !failed) entry.reportArmed = true;
-        else if (entry.reportArmed) entry.outcome = succeeded ? 'success' : 'failure';
+        if (b.succeedOn.includes(s)) entry.outcome = 'success';
+        else if (b.failOn.includes(s)) entry.outcome = 'failure';
       }
     }
   }
@@ -122,8 +118,8 @@ export class CapabilityRunner {
       const on = entry.binding.on;
       for (let i = 0; i < on.length; i++) {
         const r = on[i];
-        if (entry.fired[i] !== 2 && 'broadcast' in r && r.broadcast === m.type) {
-          entry.fired[i] = 2;
+        if (entry.fired[i] === 0 && 'broadcast' in r && r.broadcast === m.type) {
+          entry.fired[i] = 1;
           this.run(r.do, entry.args, []);
         }
       }

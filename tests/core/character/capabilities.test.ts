@@ -61,11 +61,11 @@ describe('capability bindings', () => {
     step(2); step(3); step(4); // done at frame 3, the broadcast delivered at frame 4
     expect(body.outcome('Gesture')).toBe('success');
     expect(c.getParamTarget('wg')).toBeCloseTo(0.001, 9);
-    // A second start while the status still says "done" from the first does not succeed at once.
+    // A second start while the status still says "done" from the first: the next frame delivers it.
     expect(body.start('Gesture', { name: 'nod' })).toEqual([]);
-    body.update();
+    step(5);
     expect(body.outcome('Gesture')).toBe('running');
-    for (let f = 5; f < 10; f++) step(f);
+    for (let f = 6; f < 10; f++) step(f);
     expect(body.outcome('Gesture')).toBe('success');
     expect(body.start('Gesture', {})[0].code).toBe('capability/bad-argument');
     expect(body.start('Fly')[0].code).toBe('capability/unknown');
