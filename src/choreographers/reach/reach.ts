@@ -394,6 +394,9 @@ export const reachType: ChoreographerType<ReachParams> = {
   paramsSchema: ReachParamsSchema,
   description: 'Reaches one hand for a target by CCD with joint limits, damping and relaxation.',
   messages: REACH_MESSAGES,
-  defaultJoints: (skeleton) => maskFromList(skeleton, ['rightShoulder', 'rightUpperArm', 'rightLowerArm', 'rightHand']).mask,
+  defaultJoints: (skeleton, params) => {
+    const side = params?.side ?? 'right';
+    return maskFromList(skeleton, [`${side}Shoulder`, `${side}UpperArm`, `${side}LowerArm`, `${side}Hand`]).mask;
+  },
   create: (params, bind) => new Reach(params, bind.skeleton, bind),
 };

@@ -153,8 +153,11 @@ export interface ChoreographerType<P = unknown> {
   readonly kind: ChoreographerKind;
   /** Validates the node's params (defaults filled in). */
   readonly paramsSchema: z.ZodType<P>;
-  /** Its default joints on a skeleton, as a mask, when the node does not list joints. */
-  defaultJoints(skeleton: SkeletonDef): Uint8Array;
+  /**
+   * Its default joints on a skeleton, as a mask, when the node does not list joints. Given
+   * the node's parsed params where they are known (a left-arm reach owns the left arm).
+   */
+  defaultJoints(skeleton: SkeletonDef, params?: P): Uint8Array;
   create(params: P, bind: BindContext): Choreographer;
   /** One line for the editor's palette. */
   readonly description?: string;

@@ -177,7 +177,7 @@ export function compilePoseGraph(graph: PoseGraphDef, registry: PoseNodeRegistry
         if (!type) throw new Error(`[posegraph] unknown choreographer type "${node.choreographer}"`);
         const parsed = type.paramsSchema.safeParse(node.params ?? {});
         if (!parsed.success) throw new Error(`[posegraph] invalid params for "${id}"`);
-        let mask = type.defaultJoints(skeleton);
+        let mask = type.defaultJoints(skeleton, parsed.data);
         if (node.joints) mask = maskFromList(skeleton, node.joints).mask;
         const inputSlot = type.kind === 'transformer' ? inputSlotOf(id) : -1;
         const index = choreographers.length;

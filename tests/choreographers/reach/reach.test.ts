@@ -254,10 +254,10 @@ describe('reach status, stop and messages', () => {
     expect(Array.from(after)).not.toEqual(Array.from(rig.input.r));
   });
 
-  test('a left reach reaches with the left hand when its node lists the left arm, and reports missing joints when not', () => {
-    const bad = makeReachRig({ side: 'left' });
+  test('a left reach owns the left arm by default and reaches with the left hand; given the right arm only, it reports missing joints', () => {
+    const bad = makeReachRig({ side: 'left' }, undefined, ['@rightArm']);
     expect(bad.coordinator.diagnostics().map((d) => d.code)).toContain('choreographer/missing-joints');
-    const rig = makeReachRig({ side: 'left' }, undefined, ['@leftArm']);
+    const rig = makeReachRig({ side: 'left' });
     expect(rig.coordinator.diagnostics()).toEqual([]);
     const [, upper, , hand] = armJoints(rig.skeleton, 'left');
     const u = restModelPosition(rig.skeleton, upper);
