@@ -36,6 +36,17 @@ export interface CharacterView {
    * the scene renders. Allocates: no.
    */
   setPose(localT: Float32Array, localR: Float32Array): void;
+  /**
+   * The model's morph target names (every mesh's, each name once), in the order
+   * {@link CharacterView.setMorphWeights} takes them: give these to the world
+   * (`WorldEnv.morphTargets`) so the face choreographer can drive them.
+   */
+  readonly morphTargets: readonly string[];
+  /**
+   * Writes morph weights (one per name of {@link CharacterView.morphTargets}, e.g. the
+   * coordinator's `morphWeights`) into every mesh that has a target of that name. Allocates: no.
+   */
+  setMorphWeights(weights: Float32Array): void;
   /** Frees the geometries, materials and textures, and removes the object from its parent. */
   dispose(): void;
 }
@@ -86,6 +97,25 @@ export async function loadCharacterView(source: string | ArrayBuffer, skeleton: 
     }
   }
 
+  // Morph targets: one name list over all meshes, and per mesh the influence slot of each name.
+  const morphMeshes: THREE.Mesh[] = [];
+  object.traverse((o) => {
+    const mesh = o as THREE.Mesh;
+    if (mesh.isMesh && mesh.morphTargetDictionary && mesh.morphTargetInfluences) morphMeshes.push(mesh);
+  });
+  const morphTargets = [...new Set(morphMeshes.flatMap((m) => Object.keys(m.morphTargetDictionary!)))];
+  const morphSlots = morphMeshes.map((m) => ({
+    influences: m.morphTargetInfluences!,
+    slot: Int16Array.from(morphTargets, (name) => m.morphTargetDictionary![name] ?? -1),
+  }));
+
+  function setMorphWeights(weights: Float32Array): void {
+    for (let k = 0; k < morphSlots.length; k++) {
+      const m = morphSlots[k];
+      for (let i = 0; i < m.slot.length && i < weights.length; i++) if (m.slot[i] >= 0) m.influences[m.slot[i]] = weights[i];
+    }
+  }
+
   function dispose(): void {
     object.removeFromParent();
     object.traverse((o) => {
@@ -101,5 +131,5 @@ export async function loadCharacterView(source: string | ArrayBuffer, skeleton: 
     });
   }
 
-  return { object, bones, jointBones, animations: gltf.animations, setPose, dispose };
+  return { object, bones, jointBones, animations: gltf.animations, setPose, morphTargets, setMorphWeights, dispose };
 }
