@@ -17,7 +17,7 @@ async function step(page: Page, n: number): Promise<void> {
 /** Each choreographer alone, and the full graph, at a fixed simulated time (frames at 60 Hz). */
 const SHOTS: readonly [string, number][] = [
   ['locomotion', 150], ['gesture', 90], ['gaze', 120], ['reach', 90],
-  ['sit', 200], ['ragdoll', 75], ['jump', 100], ['full', 180],
+  ['sit', 200], ['ragdoll', 75], ['jump', 100], ['full', 180], ['three', 120],
 ];
 
 test.describe('choreographers page', () => {

@@ -3,7 +3,9 @@
  * (the paper's Figure 3 graph plus jump) in a world, and a director that scripts it, as a
  * behavior tree will later: it walks the root in a circle, waves now and then, gazes at a
  * moving target and reaches for another, and sits, stands, jumps and takes a push on
- * request. `solo` runs one choreographer alone (standing still unless it is locomotion).
+ * request. `solo` runs one choreographer alone (standing still unless it is locomotion);
+ * `three` is meant for the three.js adapter character type (public/assets/character-types/
+ * three-adapter.json): its mixer idles while it gazes, reaches through CCDIKSolver and waves.
  * DOM-free, so the same script runs in the page and in Node tests.
  */
 import { CapabilityBindingsSchema, CapabilityRunner } from '../../core/character/index.ts';
@@ -13,7 +15,7 @@ import type { SceneInput } from '../../core/scene/index.ts';
 import { createWorld, type World, type WorldCharacter } from '../../core/world/index.ts';
 
 /** Which choreographers the script exercises. */
-export const DEMO_SOLOS = ['full', 'locomotion', 'gesture', 'gaze', 'reach', 'sit', 'ragdoll', 'jump'] as const;
+export const DEMO_SOLOS = ['full', 'locomotion', 'gesture', 'gaze', 'reach', 'sit', 'ragdoll', 'jump', 'three'] as const;
 export type DemoSolo = (typeof DEMO_SOLOS)[number];
 
 /** What the page's buttons ask for. */
@@ -118,9 +120,10 @@ export function createChoreoDirector(options: ChoreoDirectorOptions): ChoreoDire
     const t = frame * DT;
     moveTargets(t);
     const every = (period: number, offset: number): boolean => frame >= offset * 60 && (frame - offset * 60) % (period * 60) === 0;
-    if ((solo === 'full' || solo === 'gaze') && every(0.25, 0.2)) start('GazeAt', { target: Array.from(gazeTarget) });
-    if ((solo === 'full' || solo === 'reach') && every(0.25, 0.3)) start('ReachFor', { target: Array.from(reachTarget) });
-    if ((solo === 'full' || solo === 'gesture') && every(5, 0.5)) start('Gesture', { name: 'wave' });
+    const all = solo === 'full' || solo === 'three';
+    if ((all || solo === 'gaze') && every(0.25, 0.2)) start('GazeAt', { target: Array.from(gazeTarget) });
+    if ((all || solo === 'reach') && every(0.25, 0.3)) start('ReachFor', { target: Array.from(reachTarget) });
+    if ((all || solo === 'gesture') && every(5, 0.5)) start('Gesture', { name: solo === 'three' ? 'nod' : 'wave' });
     if (solo === 'sit' && frame === 30) act('sit');
     if (solo === 'sit' && frame === 300) act('stand');
     if (solo === 'ragdoll' && frame === 60) act('push');

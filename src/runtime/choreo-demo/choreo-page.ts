@@ -2,7 +2,7 @@
  * The choreographers page (choreographers.html): the default character type walking a circle
  * while waving, gazing at a moving target (yellow) and reaching for another (red), with
  * buttons for sit, stand, push, jump and wave. `?solo=<name>` runs one choreographer alone
- * (see DEMO_SOLOS); `?test` runs no loop and exposes `window.__choreo` for fixed-time
+ * (see DEMO_SOLOS; `?solo=three` shows the three.js adapter character type); `?test` runs no loop and exposes `window.__choreo` for fixed-time
  * screenshots (e2e/choreographers.spec.ts).
  */
 import * as THREE from 'three';
@@ -13,7 +13,10 @@ import { createReferenceHumanoid } from '../../core/skeleton/index.ts';
 import { createFixedStepLoop } from '../../core/world/index.ts';
 import { createBuiltinClips, sitGeometry } from '../../assets/clips/index.ts';
 import { createSkeletonView, createViewer } from '../../viewer/index.ts';
+import { threeCcdIkType } from '../../choreographers/three-ccdik/index.ts';
+import { threeMixerType } from '../../choreographers/three-mixer/index.ts';
 import defaultType from '../../../public/assets/character-types/default.json' with { type: 'json' };
+import threeAdapterType from '../../../public/assets/character-types/three-adapter.json' with { type: 'json' };
 import { createChoreoDirector, DEMO_SOLOS, type ChoreoDirector, type DemoAction, type DemoSolo } from './choreo-director.ts';
 
 /** `window.__choreo` under `?test`. */
@@ -53,11 +56,12 @@ async function start(doc: Document): Promise<{ director: ChoreoDirector; draw: (
   const rapier = await loadRapier();
   const skeleton = createReferenceHumanoid();
   const geometry = sitGeometry(skeleton);
+  const solo = soloFrom(doc.location.search);
   const director = createChoreoDirector({
-    registry: createStandardRegistry({ rapier }),
+    registry: createStandardRegistry({ rapier, extra: [threeMixerType, threeCcdIkType] }),
     clips: createClipLibrary(createBuiltinClips(skeleton)),
-    characterType: defaultType as Parameters<typeof createChoreoDirector>[0]['characterType'],
-    solo: soloFrom(doc.location.search),
+    characterType: (solo === 'three' ? threeAdapterType : defaultType) as Parameters<typeof createChoreoDirector>[0]['characterType'],
+    solo,
     seat: { back: -geometry.seatPoint[2], height: geometry.seatPoint[1] },
   });
   const c = director.character;
@@ -67,8 +71,8 @@ async function start(doc: Document): Promise<{ director: ChoreoDirector; draw: (
   const chair = new THREE.Mesh(new THREE.BoxGeometry(0.45, 0.06, 0.45), new THREE.MeshStandardMaterial({ color: 0x8d6e63 }));
   chair.castShadow = true;
   viewer.scene.add(gaze, reach, chair);
-  const showGaze = director.solo === 'full' || director.solo === 'gaze';
-  const showReach = director.solo === 'full' || director.solo === 'reach';
+  const showGaze = director.solo === 'full' || director.solo === 'three' || director.solo === 'gaze';
+  const showReach = director.solo === 'full' || director.solo === 'three' || director.solo === 'reach';
   const draw = (): void => {
     view.update(c.worldT, c.worldR);
     view.object.position.set(c.root.position[0], c.root.position[1], c.root.position[2]);
