@@ -88,6 +88,12 @@ export interface NavLayer {
   id(i: number): string;
   /** Asks for new paths for every walking agent (after the navmesh changed). */
   replanAll(): void;
+  /**
+   * Holds agent i at `position` (a choreographer drives its root: sit, jump): the layer no
+   * longer steers it (it stays in the navigator's crowd where others avoid it), until
+   * `hold(i, null)` hands it back, walking on to its goal from where it was put down.
+   */
+  hold(i: number, position: ArrayLike<number> | null): void;
   /** Listens to events; returns the unsubscribe function. */
   onEvent(listener: (e: NavEvent) => void): () => void;
   step(clock: NavClock): void;
@@ -221,6 +227,22 @@ export function createNavLayer(navigator: Navigator, capacity: number, config: P
     id: (i) => ids[i],
     replanAll() {
       for (let i = 0; i < a.n; i++) if (a.status[i] === NAV_MOVING || a.status[i] === NAV_WAITING) queue.request(i, clockNow.frame);
+    },
+    hold(i, position) {
+      if (i < 0 || i >= a.n) return;
+      if (position !== null) {
+        // Out of the layer's loops (steering, overlap, progress) and still in the crowd.
+        a.active[i] = 0;
+        navigator.teleportAgent(a.handle[i], position);
+        navigator.readPosition(a.handle[i], a.pos, 3 * i);
+        a.vel[3 * i] = 0; a.vel[3 * i + 1] = 0; a.vel[3 * i + 2] = 0;
+        return;
+      }
+      if (a.active[i] === 1) return;
+      a.active[i] = 1;
+      a.progressTime[i] = clockNow.time;
+      // On from where it was put down: the same goal, a fresh path.
+      startGoal(i, a.goalIndex[i]);
     },
     onEvent(listener) {
       listeners.add(listener);

@@ -59,6 +59,11 @@ export interface SceneNavigation {
   agentOf(characterId: string): number;
   /** Replaces a character's goals (logged for restore). */
   setGoals(characterId: string, goals: readonly (readonly number[])[]): void;
+  /**
+   * Holds a character's agent where a choreographer puts its root (a root-motion request),
+   * or hands it back with null (logged for restore, only when the held place changes).
+   */
+  holdAgent(characterId: string, position: ArrayLike<number> | null): void;
   addObstacle(box: NavBoxDef): NavObstacleResult;
   moveObstacle(id: number, box: NavBoxDef): NavObstacleResult;
   removeObstacle(id: number): boolean;
@@ -83,7 +88,8 @@ type LogEntry =
   | { frame: number; kind: 'add'; box: NavBoxDef }
   | { frame: number; kind: 'move'; obstacle: number; box: NavBoxDef }
   | { frame: number; kind: 'remove'; obstacle: number }
-  | { frame: number; kind: 'rebuild'; env: NavEnvironmentDef };
+  | { frame: number; kind: 'rebuild'; env: NavEnvironmentDef }
+  | { frame: number; kind: 'hold'; id: string; position: readonly number[] | null };
 
 interface Bound {
   layer: NavLayer;
@@ -175,6 +181,8 @@ export function createSceneNavigation(env: NavEnvironmentDef, characters: readon
     initialExport = bound?.navigator.exportNavMesh();
   }
   const charIndex = new Map(characters.map((c, i) => [c.id, i]));
+  /** Per character: where its agent is held, or null (the last hold logged). */
+  const heldAt: (readonly number[] | null)[] = characters.map(() => null);
 
   const writeRoots = (clock: { readonly dt: number }): void => {
     if (!bound) return;
@@ -198,6 +206,12 @@ export function createSceneNavigation(env: NavEnvironmentDef, characters: readon
     } else if (e.kind === 'add') bound.navigator.addObstacle(e.box);
     else if (e.kind === 'move') bound.navigator.moveObstacle(e.obstacle, e.box);
     else if (e.kind === 'remove') bound.navigator.removeObstacle(e.obstacle);
+    else if (e.kind === 'hold') {
+      const ci = charIndex.get(e.id);
+      if (ci === undefined) return;
+      heldAt[ci] = e.position;
+      if (bound.agentOfChar[ci] >= 0) bound.layer.hold(bound.agentOfChar[ci], e.position);
+    }
     else if (bound.navigator.build(inputFor(e.env)).ok) bound.layer.replanAll();
   };
 
@@ -212,6 +226,15 @@ export function createSceneNavigation(env: NavEnvironmentDef, characters: readon
     },
     setGoals(id, goals) {
       const e: LogEntry = { frame: frameNow, kind: 'goals', id, goals: goals.map((g) => [g[0], g[1], g[2]]) };
+      log.push(e);
+      apply(e);
+    },
+    holdAgent(id, position) {
+      const ci = charIndex.get(id);
+      if (ci === undefined || !bound || bound.agentOfChar[ci] < 0) return;
+      const last = heldAt[ci];
+      if (position === null ? last === null : last !== null && last[0] === position[0] && last[1] === position[1] && last[2] === position[2]) return;
+      const e: LogEntry = { frame: frameNow, kind: 'hold', id, position: position === null ? null : [position[0], position[1], position[2]] };
       log.push(e);
       apply(e);
     },
@@ -264,6 +287,7 @@ export function createSceneNavigation(env: NavEnvironmentDef, characters: readon
       });
       bound = bind({ ...baseInput, stored: initialExport ?? baseInput.stored }, false);
       log.length = 0;
+      heldAt.fill(null);
       let li = 0;
       for (let f = 0; f < s.frame; f++) {
         while (li < keep.length && keep[li].frame <= f) { log.push(keep[li]); apply(keep[li]); li++; }

@@ -62,6 +62,8 @@ export interface WorldSnapshot {
     readonly velocity: Float64Array;
     readonly heading: number;
     readonly angularVelocity: number;
+    /** True while a choreographer's root-motion request holds the root. */
+    readonly rootClaimed: boolean;
     readonly coordinator: CoordinatorSnapshot;
   }[];
   /** Navigation's place in its input log (restore replays navigation up to it). */
@@ -177,6 +179,8 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
   const navigation = scene.environment
     ? createSceneNavigation(scene.environment, characters.map((c, i) => ({ id: c.id, nav: sorted[i].nav, root: c.root })), { ...env.navigation, rate })
     : undefined;
+  /** Per character: 1 while a choreographer's root-motion request holds its root. */
+  const claimed = new Uint8Array(characters.length);
   const hasher = createPoseHasher();
   let frame = 0;
   const clock: StepClock = { dt, time: 0, frame: 0 };
@@ -204,7 +208,14 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
           const c = characters[i];
           c.coordinator.update(clock, c.root, c.rng);
           const claim = c.coordinator.rootClaim;
-          if (claim.active) applyRootClaim(c.root, claim, dt);
+          if (claim.active) {
+            applyRootClaim(c.root, claim, dt);
+            navigation?.holdAgent(c.id, c.root.position);
+            claimed[i] = 1;
+          } else if (claimed[i] === 1) {
+            navigation?.holdAgent(c.id, null); // hand the root back to navigation
+            claimed[i] = 0;
+          }
         }
         frame++;
       }
@@ -225,9 +236,10 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     snapshot() {
       return {
         frame,
-        characters: characters.map((c) => ({
+        characters: characters.map((c, i) => ({
           rng: c.rng.state(), position: c.root.position.slice(), velocity: c.root.velocity.slice(),
-          heading: c.root.heading, angularVelocity: c.root.angularVelocity, coordinator: c.coordinator.snapshot(),
+          heading: c.root.heading, angularVelocity: c.root.angularVelocity, rootClaimed: claimed[i] === 1,
+          coordinator: c.coordinator.snapshot(),
         })),
         navigation: navigation?.snapshot(),
       };
@@ -248,6 +260,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
         c.root.velocity.set(cs.velocity);
         c.root.heading = cs.heading;
         c.root.angularVelocity = cs.angularVelocity;
+        claimed[i] = cs.rootClaimed ? 1 : 0;
         c.coordinator.restore(cs.coordinator);
       });
       refreshWorldTransforms();

@@ -111,3 +111,64 @@ describe('choreographer services', () => {
     expect(a.coordinator.diagnostics()[0].code).toBe('choreographer/missing-joints');
   });
 });
+
+describe('a root claim on a character that navigation walks', () => {
+  /** A generator that, once told `hop`, holds the root 1 m to the side of where it was for 60 frames. */
+  const holdType: ChoreographerType<Record<string, never>> = {
+    type: 'holder', kind: 'generator', paramsSchema: z.strictObject({}), messages: { hop: z.strictObject({}) },
+    defaultJoints: (s) => namedMask(s, 'fullBody'),
+    create(_params, bind) {
+      const state = { left: 0, x: 0, z: 0 };
+      return {
+        state,
+        receive() { state.left = 60; state.x = NaN; },
+        update(frame) {
+          if (state.left <= 0) return;
+          if (Number.isNaN(state.x)) { state.x = frame.root.position[0]; state.z = frame.root.position[2] + 1; }
+          const c = frame.rootClaim;
+          c.active = true; c.owner = bind.id;
+          c.position[0] = state.x; c.position[1] = 0; c.position[2] = state.z; c.heading = frame.root.heading;
+          state.left--;
+        },
+      };
+    },
+  };
+  const reg = createPoseNodeRegistry(createChoreographerRegistry([holdType]), [], []);
+  const scene = () => ({
+    kind: 'adapt-scene', schemaVersion: 1, seed: 1,
+    characterTypes: [{ id: 't', skeleton: { builtin: 'referenceHumanoid' }, posegraph: {
+      kind: 'posegraph', schemaVersion: 1, params: {},
+      nodes: [{ id: 'h', type: 'choreographer', choreographer: 'holder' }, { id: 'out', type: 'output' }], edges: [{ from: 'h', to: 'out' }],
+    } }],
+    environment: { navigator: 'simple', ground: { min: [-10, -10], max: [10, 10] } },
+    characters: [{ id: 'a', type: 't', position: [-5, 0, 0], nav: { goals: [[5, 0, 0]] } }],
+  });
+
+  test('navigation holds the agent where the claim puts the root, then walks on from there with no jump', () => {
+    const world = createWorld(scene(), { registry: reg, clips: createClipLibrary([]), poseKernel: 'js' });
+    const a = world.character('a')!, nav = world.navigation!;
+    world.step(30);
+    a.coordinator.send('h', { type: 'hop' });
+    world.step(1);
+    const held = Array.from(a.root.position);
+    world.step(59); // claimed: the root and the agent stay put although the goal is ahead
+    expect(Array.from(a.root.position)).toEqual(held);
+    const agent = nav.agentOf('a');
+    expect(nav.layer!.agents.pos[3 * agent]).toBeCloseTo(held[0], 6);
+    expect(nav.layer!.agents.pos[3 * agent + 2]).toBeCloseTo(held[2], 6);
+    const snap = world.snapshot();
+    let worstStep = 0, prev = Array.from(a.root.position);
+    for (let f = 0; f < 600; f++) {
+      world.step(1);
+      worstStep = Math.max(worstStep, Math.hypot(a.root.position[0] - prev[0], a.root.position[2] - prev[2]));
+      prev = Array.from(a.root.position);
+    }
+    expect(worstStep).toBeLessThan(0.05); // walking speed, never a snap back to where the agent was
+    expect(Math.hypot(a.root.position[0] - 5, a.root.position[2])).toBeLessThan(0.5);
+    const end = world.poseHash();
+    world.restore(snap);
+    world.step(600);
+    expect(world.poseHash()).toBe(end);
+    world.dispose();
+  });
+});
