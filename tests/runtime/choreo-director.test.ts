@@ -40,6 +40,19 @@ describe('the default character type', () => {
     expect(v.ok).toBe(true);
   });
 
+  test('parameters outside a choreographer\'s schema are refused with a diagnostic naming the node', () => {
+    const bad = structuredClone(defaultType) as { posegraph: { nodes: { id: string; params?: object }[] } };
+    bad.posegraph.nodes.find((n) => n.id === 'gaze')!.params = { reactionTime: 1.5 };
+    bad.posegraph.nodes.find((n) => n.id === 'reach')!.params = { maxIterations: 500 };
+    const v = validateScene({
+      kind: 'adapt-scene', schemaVersion: 1, seed: 1, characterTypes: [bad], characters: [{ id: 'a', type: defaultType.id }],
+    }, createStandardRegistry({ rapier }));
+    expect(v.ok).toBe(false);
+    const params = v.diagnostics.filter((d) => d.code === 'posegraph/choreographer-params');
+    expect(params).toHaveLength(2);
+    expect(params.map((d) => d.message).join(' ')).toMatch(/gaze[\s\S]*reach|reach[\s\S]*gaze/);
+  });
+
   test('the full script: finite poses, the lower foot on the ground, capabilities that succeed', () => {
     const d = director('full');
     let worstLow = 0;
