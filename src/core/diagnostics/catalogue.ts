@@ -144,6 +144,19 @@ export const DIAGNOSTIC_CATALOGUE = {
   'capability/unknown-message': { severity: 'error', title: 'A capability binding sends a message its choreographer does not accept' },
   'capability/unknown-param': { severity: 'error', title: 'A capability binding moves a parameter the pose graph does not have' },
   'capability/unknown-arg': { severity: 'error', title: 'A capability binding uses an argument it does not declare' },
+  // behavior trees, the Body and Actor layers (src/behavior)
+  'behavior/schema': { severity: 'error', title: 'The document does not match the behavior tree schema' },
+  'behavior/unknown-node': { severity: 'error', title: 'A tree node names a node type the registry does not have' },
+  'behavior/bad-argument': { severity: 'error', title: 'A node argument is missing or of the wrong type' },
+  'behavior/unbound-param': { severity: 'error', title: 'A $name refers to a parameter the tree does not declare' },
+  'behavior/recursive-subtree': { severity: 'error', title: 'A subtree calls itself, directly or through others' },
+  'behavior/unknown-subtree': { severity: 'error', title: 'A subtree call names a tree that does not exist' },
+  'behavior/leaf-children': { severity: 'error', title: 'A leaf or decorator has the wrong number of children' },
+  'behavior/unknown-actor': { severity: 'error', title: 'A tree refers to an actor that is not in the scene' },
+  'behavior/unknown-object': { severity: 'error', title: 'A tree refers to an object that is not in the scene' },
+  'behavior/unknown-clip': { severity: 'error', title: 'A tree refers to a clip the actor\'s library does not have' },
+  'body/conflict': { severity: 'warning', title: 'Sitting and navigating exclude each other; the request was refused' },
+  'body/unknown-capability': { severity: 'warning', title: 'The character type binds no such capability' },
 } as const satisfies Record<string, { severity: Severity; title: string }>;
 
 /** A code from the catalogue. */
