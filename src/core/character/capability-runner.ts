@@ -21,6 +21,12 @@ interface Active {
   /** Per reaction: 1 once it has fired. */
   readonly fired: Uint8Array;
   outcome: CapabilityOutcome;
+  /**
+   * Calls of `update` since the start. Broadcasts delivered in the first frame after the
+   * start (together with the start's own messages) were made before it (a jump's
+   * `jumpEnded` from the jump before), so reactions take broadcasts only from the next.
+   */
+  updates: number;
 }
 
 /** Replaces every "$arg" string in `value` by the argument's value. */
@@ -64,7 +70,7 @@ export class CapabilityRunner {
     for (const [arg, type] of Object.entries(binding.args)) {
       if (!argMatches(type, args[arg])) return [diagnostic('capability/bad-argument', ['capabilities', name, 'args', arg], `"${name}" needs ${arg} as a ${type}`)];
     }
-    const entry: Active = { binding, args, fired: new Uint8Array(binding.on.length), outcome: 'running' };
+    const entry: Active = { binding, args, fired: new Uint8Array(binding.on.length), outcome: 'running', updates: 0 };
     this.active.set(name, entry);
     return this.run(binding.start, args, ['capabilities', name, 'start']);
   }
@@ -91,6 +97,7 @@ export class CapabilityRunner {
    */
   update(): void {
     for (const entry of this.active.values()) {
+      entry.updates++;
       const b = entry.binding;
       for (let i = 0; i < b.on.length; i++) {
         const r = b.on[i];
@@ -115,6 +122,7 @@ export class CapabilityRunner {
 
   private onBroadcast(m: Message): void {
     for (const entry of this.active.values()) {
+      if (entry.updates === 0) continue;
       const on = entry.binding.on;
       for (let i = 0; i < on.length; i++) {
         const r = on[i];
