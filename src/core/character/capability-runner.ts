@@ -12,6 +12,15 @@ import type { CapabilityBinding, CapabilityBindings, CapabilityStep } from './ca
 /** Argument values by name. */
 export type CapabilityArgs = Readonly<Record<string, unknown>>;
 
+/** A runner's active capabilities as plain data. */
+export type CapabilityRunnerSnapshot = readonly {
+  readonly name: string;
+  readonly args: CapabilityArgs;
+  readonly fired: Uint8Array;
+  readonly outcome: CapabilityOutcome;
+  readonly updates: number;
+}[];
+
 /** How an active capability stands, from its `report` choreographer's status. */
 export type CapabilityOutcome = 'idle' | 'running' | 'success' | 'failure';
 
@@ -112,6 +121,21 @@ export class CapabilityRunner {
         if (b.succeedOn.includes(s)) entry.outcome = 'success';
         else if (b.failOn.includes(s)) entry.outcome = 'failure';
       }
+    }
+  }
+
+  /** The active capabilities as plain data (for a world snapshot). */
+  snapshot(): CapabilityRunnerSnapshot {
+    return [...this.active].map(([name, e]) => ({ name, args: structuredClone(e.args), fired: e.fired.slice(), outcome: e.outcome, updates: e.updates }));
+  }
+
+  /** Puts the active capabilities back as a snapshot had them. */
+  restore(snapshot: CapabilityRunnerSnapshot): void {
+    this.active.clear();
+    for (const s of snapshot) {
+      const binding = Object.hasOwn(this.bindings, s.name) ? this.bindings[s.name] : undefined;
+      if (binding === undefined) continue;
+      this.active.set(s.name, { binding, args: structuredClone(s.args), fired: s.fired.slice(), outcome: s.outcome, updates: s.updates });
     }
   }
 

@@ -67,6 +67,17 @@ describe('capability bindings', () => {
     expect(body.outcome('Gesture')).toBe('running');
     for (let f = 6; f < 10; f++) step(f);
     expect(body.outcome('Gesture')).toBe('success');
+    // A snapshot taken mid-gesture, restored, ends the same way.
+    expect(body.start('Gesture', { name: 'shrug' })).toEqual([]);
+    step(10);
+    const snap = body.snapshot(), coord = c.snapshot();
+    step(11); step(12); step(13);
+    expect(body.outcome('Gesture')).toBe('success');
+    body.restore(snap); c.restore(coord);
+    expect(body.outcome('Gesture')).toBe('running');
+    step(11); step(12); step(13);
+    expect(body.outcome('Gesture')).toBe('success');
+    expect(c.getParamTarget('wg')).toBeCloseTo(0.001, 9);
     expect(body.start('Gesture', {})[0].code).toBe('capability/bad-argument');
     expect(body.start('Fly')[0].code).toBe('capability/unknown');
     expect(body.stop('Gesture')).toEqual([]);
