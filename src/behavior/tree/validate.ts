@@ -109,14 +109,16 @@ function checkCondition(ctx: Ctx, node: TreeNodeDef, path: Path): void {
   checkInnerRefs(ctx, node, path);
 }
 
-const anyPort: PortSpec = { type: 'target', description: '' };
-
 /** `$name` strings inside a record argument must be bound (their type is the callee's business). */
 function checkInnerRefs(ctx: Ctx, node: TreeNodeDef, path: Path): void {
   const inner = node.args?.args;
   if (inner === null || typeof inner !== 'object' || Array.isArray(inner)) return;
   for (const k of Object.keys(inner)) {
-    if (paramRef(inner[k]) !== null) checkValue(ctx, node, [...path, 'args', 'args', k], k, inner[k], anyPort);
+    const ref = paramRef(inner[k]);
+    if (ref !== null && ctx.tree.params[ref] === undefined) {
+      ctx.out.push(diagnostic('behavior/unbound-param', [...path, 'args', 'args', k],
+        `${nodeName(node)}: ${q(String(inner[k]))} names no parameter of tree ${q(ctx.tree.id)}`));
+    }
   }
 }
 

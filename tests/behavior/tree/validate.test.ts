@@ -38,6 +38,11 @@ describe('validateBehaviorTree', () => {
     expect(r.ok).toBe(true);
   });
 
+  it('a condition\'s args may bind parameters of any type (their type is the condition\'s business)', () => {
+    const root: TreeNodeDef = { type: 'condition', args: { name: 'near', args: { target: '$who', distance: '$gap' } } };
+    expect(codes(doc(root, { who: { type: 'actor' }, gap: { type: 'number' } }))).toEqual([]);
+  });
+
   it('behavior/schema: a document of the wrong shape, at the field', () => {
     expect(codes({ kind: 'behavior-tree', schemaVersion: 2, id: 't', root: { type: 'wait' } }))
       .toEqual([['behavior/schema', ['schemaVersion']]]);
