@@ -6,33 +6,25 @@
  * saying its line); the idle tree keeps a fourth actor in place. The hand-over event moves
  * the phone from its holder to the receiver after both gestures; the chase event ends near.
  */
-import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { phone } from '../../../src/behavior/objects/index.ts';
 import { createStage } from '../../../src/behavior/stage/index.ts';
-import { createNodeRegistry, validateTreeLibrary, type BehaviorTreeDef } from '../../../src/behavior/tree/index.ts';
+import { createNodeRegistry } from '../../../src/behavior/tree/index.ts';
 import { createTestWorld } from '../body/world-fixture.ts';
+import { libraryJson, libraryTrees } from './library-docs.ts';
 
-const dir = new URL('../../../public/assets/behavior/', import.meta.url);
-const json = (p: string): unknown => JSON.parse(readFileSync(new URL(p, dir), 'utf8'));
-function library(): Record<string, BehaviorTreeDef> {
-  const docs = readdirSync(new URL('trees/', dir)).filter((f) => f.endsWith('.json')).sort().map((f) => json(`trees/${f}`));
-  const v = validateTreeLibrary(docs, { registry: createNodeRegistry() });
-  if (!v.ok) throw new Error(v.diagnostics.map((d) => d.message).join('; '));
-  return v.library;
-}
 
 describe('library trees on real characters', () => {
   it('conversation, phone-wander and idle run as written', async () => {
     const tw = await createTestWorld({ ann: [-1, 0, -1], bob: [2, 0, 1], cat: [-5, 0, 5], dan: [5, 0, -5] }, 7);
-    const stage = createStage({ registry: createNodeRegistry(), library: library(), seed: 7 });
+    const stage = createStage({ registry: createNodeRegistry(), library: libraryTrees(), seed: 7 });
     const spots = { p1: [-6, 0, 4], p2: [-4, 0, 4], p3: [-4, 0, 6], p4: [-6, 0, 6] };
     const personal: Record<string, { tree: string; args?: Record<string, number[]> }> = { cat: { tree: 'phone-wander', args: spots }, dan: { tree: 'idle' } };
     for (const id of ['ann', 'bob', 'cat', 'dan']) {
       const { body, actor } = tw.chars[id];
       stage.addActor({ id, actor, position: () => Array.from(body.character.root.position), ...(personal[id] !== undefined ? { personal: personal[id] } : {}) });
     }
-    const conv = stage.scheduler.startEvent(json('events/conversation.json') as Parameters<typeof stage.scheduler.startEvent>[0]);
+    const conv = stage.scheduler.startEvent(libraryJson('events/conversation.json') as Parameters<typeof stage.scheduler.startEvent>[0]);
     const catAt: number[][] = [];
     for (let f = 0; f < 3600; f++) {
       tw.world.step(1);
@@ -66,13 +58,13 @@ describe('library trees on real characters', () => {
 
   it('hand-over and chase events run as written', async () => {
     const tw = await createTestWorld({ ann: [-1, 0, -1], bob: [2, 0, 2], dog: [-6, 0, -6], cat: [-2, 0, -7] }, 7);
-    const stage = createStage({ registry: createNodeRegistry(), library: library(), seed: 7, objects: [phone('phone', 'ann')] });
+    const stage = createStage({ registry: createNodeRegistry(), library: libraryTrees(), seed: 7, objects: [phone('phone', 'ann')] });
     for (const id of ['ann', 'bob', 'dog', 'cat']) {
       const { body, actor } = tw.chars[id];
       stage.addActor({ id, actor, tags: id === 'dog' ? ['chaser'] : [], position: () => Array.from(body.character.root.position) });
     }
-    const give = stage.scheduler.startEvent({ ...(json('events/hand-over.json') as object), bindings: [{ param: 'giver', actor: 'ann' }, { param: 'receiver', actor: 'bob' }] } as Parameters<typeof stage.scheduler.startEvent>[0]);
-    const chase = stage.scheduler.startEvent({ ...(json('events/chase.json') as object), bindings: [{ param: 'chaser', actor: 'dog' }, { param: 'quarry', actor: 'cat' }] } as Parameters<typeof stage.scheduler.startEvent>[0]);
+    const give = stage.scheduler.startEvent({ ...(libraryJson('events/hand-over.json') as object), bindings: [{ param: 'giver', actor: 'ann' }, { param: 'receiver', actor: 'bob' }] } as Parameters<typeof stage.scheduler.startEvent>[0]);
+    const chase = stage.scheduler.startEvent({ ...(libraryJson('events/chase.json') as object), bindings: [{ param: 'chaser', actor: 'dog' }, { param: 'quarry', actor: 'cat' }] } as Parameters<typeof stage.scheduler.startEvent>[0]);
     let f = 0;
     const done = (e: string) => ['success', 'failure'].includes(stage.scheduler.event(e)?.status ?? '');
     while (f < 2400 && !(done(give) && done(chase))) { tw.world.step(1); stage.afterFrame(tw.world.frame, tw.world.time); f++; }

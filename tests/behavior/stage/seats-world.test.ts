@@ -6,28 +6,19 @@
  * within 3 cm of its seat point + hipsAboveSeat (sitGeometry). The same run twice gives the
  * same seat assignment (determinism).
  */
-import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { sitGeometry } from '../../../src/assets/clips/index.ts';
 import { seatPlace, theatreRow } from '../../../src/behavior/objects/index.ts';
 import { createStage, type Stage } from '../../../src/behavior/stage/index.ts';
-import { createNodeRegistry, validateTreeLibrary, type BehaviorTreeDef } from '../../../src/behavior/tree/index.ts';
+import { createNodeRegistry } from '../../../src/behavior/tree/index.ts';
 import { createReferenceHumanoid } from '../../../src/core/skeleton/index.ts';
 import { createTestWorld, SEAT, type TestWorld } from '../body/world-fixture.ts';
+import { libraryJson, libraryTrees } from '../library/library-docs.ts';
 
 const N = 30;
 const MAX_FRAMES = 2400;
 const skeleton = createReferenceHumanoid();
 const geo = sitGeometry(skeleton);
-const dir = new URL('../../../public/assets/behavior/', import.meta.url);
-const json = (p: string): unknown => JSON.parse(readFileSync(new URL(p, dir), 'utf8'));
-
-function library(): Record<string, BehaviorTreeDef> {
-  const docs = readdirSync(new URL('trees/', dir)).filter((f) => f.endsWith('.json')).sort().map((f) => json(`trees/${f}`));
-  const v = validateTreeLibrary(docs, { registry: createNodeRegistry() });
-  if (!v.ok) throw new Error(v.diagnostics.map((d) => d.message).join('; '));
-  return v.library;
-}
 
 /** Rows facing +Z at z = -3, -1.5, 0 (the back row first: it fills first); actors in a 10 x 3 grid in front. */
 const ROWS = [theatreRow('rowC', 10, 0.6, { position: [0, 0, -3], seatBack: SEAT.back, seatHeight: SEAT.height }),
@@ -39,12 +30,12 @@ async function seatCrowd(): Promise<{ tw: TestWorld; stage: Stage; events: strin
   const places: Record<string, [number, number, number]> = {};
   ids.forEach((id, i) => { places[id] = [-4.5 + (i % 10), 0, 3 + 1.3 * Math.floor(i / 10)]; });
   const tw = await createTestWorld(places, 11);
-  const stage = createStage({ registry: createNodeRegistry(), library: library(), seed: 11, objects: ROWS });
+  const stage = createStage({ registry: createNodeRegistry(), library: libraryTrees(), seed: 11, objects: ROWS });
   for (const id of ids) {
     const { body, actor } = tw.chars[id];
     stage.addActor({ id, actor, position: () => Array.from(body.character.root.position) });
   }
-  const def = json('events/find-seat.json') as Record<string, unknown>;
+  const def = libraryJson('events/find-seat.json') as Record<string, unknown>;
   const events = ids.map((id) => stage.scheduler.startEvent({ ...def, bindings: [{ param: 'sitter', actor: id }] } as Parameters<Stage['scheduler']['startEvent']>[0]));
   let frames = 0;
   const done = (): boolean => events.every((e) => stage.scheduler.event(e)?.status === 'success' || stage.scheduler.event(e)?.status === 'failure');
