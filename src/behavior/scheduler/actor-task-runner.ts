@@ -29,6 +29,8 @@ export interface ActorTaskRunnerOptions {
   /** An object's point, for targets that name a smart object. */
   readonly objectPoint?: (object: string) => readonly number[] | undefined;
   readonly affordances?: AffordanceHandler;
+  /** A GoTo for a seated actor: stand up first (default) or fail (DESIGN.md section 7). */
+  readonly whileSitting?: 'stand-first' | 'fail';
   /** Where refusals are recorded (default: a new array, see `diagnostics`). */
   readonly diagnostics?: Diagnostic[];
 }
@@ -94,7 +96,7 @@ export function createActorTaskRunner(actors: ReadonlyMap<string, Actor>, owner:
       if (p === null) return failedHandle();
       callArgs = { ...args, target: p };
     }
-    const inner = actor.start(capability, callArgs, capability === 'GoTo' ? { whileSitting: 'stand-first' } : {});
+    const inner = actor.start(capability, callArgs, capability === 'GoTo' ? { whileSitting: options.whileSitting ?? 'stand-first' } : {});
     if (inner.diagnostics.length > 0) diagnostics.push(...inner.diagnostics);
     const entry = { actor: id, inner, detached: false };
     live.push(entry);

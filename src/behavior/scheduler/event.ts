@@ -39,6 +39,8 @@ export const EventDefSchema = z.strictObject({
   onBusy: z.enum(['wait', 'fail']).default('wait'),
   /** Simulated seconds the event may wait for busy participants before it fails. */
   maxWait: z.number().finite().min(0).max(3600).default(5),
+  /** A GoTo for a seated participant: stand up first (the default), or fail. */
+  whileSitting: z.enum(['stand-first', 'fail']).default('stand-first'),
   /** Argument values (actor params may be given here as ids too). */
   args: z.record(z.string().min(1).max(64), ArgJson).default({}),
   bindings: z.array(ActorBindingSchema).max(32).default([]),

@@ -119,16 +119,16 @@ export function createScheduler(opts: SchedulerOptions): Scheduler {
   let time = 0;
   const positionOf = (id: string) => procs.get(id)?.reg.position();
 
-  const adapter = (owner: string | undefined): ActorTaskRunner => {
-    const a = createActorTaskRunner(actors, owner, { positionOf, objectPoint: opts.objectPoint, affordances: opts.affordances, diagnostics });
+  const adapter = (owner: string | undefined, whileSitting: 'stand-first' | 'fail' = 'stand-first'): ActorTaskRunner => {
+    const a = createActorTaskRunner(actors, owner, { positionOf, objectPoint: opts.objectPoint, affordances: opts.affordances, diagnostics, whileSitting });
     adapters.push(a);
     return a;
   };
-  const makeRunner = (treeId: string, instanceId: string, args: TreeArgs, owner: string | undefined, stream: string): TreeRunner | null => {
+  const makeRunner = (treeId: string, instanceId: string, args: TreeArgs, owner: string | undefined, stream: string, whileSitting?: 'stand-first' | 'fail'): TreeRunner | null => {
     const tree = opts.library[treeId];
     if (tree === undefined) { diagnostics.push(diagnostic('behavior/unknown-subtree', ['trees', treeId], `no tree "${treeId}" in the library`)); return null; }
     const r = createTreeRunner({ ...tree, id: instanceId }, {
-      registry: opts.registry, library: opts.library, conditions: opts.conditions, tasks: adapter(owner),
+      registry: opts.registry, library: opts.library, conditions: opts.conditions, tasks: adapter(owner, whileSitting),
       rng: rngForStream(opts.seed, stream), args, owner, log: treeLog,
     });
     if (!r.ok) { diagnostics.push(...r.diagnostics); return null; }
@@ -214,7 +214,7 @@ export function createScheduler(opts: SchedulerOptions): Scheduler {
   const tryStart = (ev: Ev): void => {
     const ps = ev.participants.map((id) => procs.get(id) as Proc);
     if (ps.some((p) => p.current !== null)) return;
-    ev.runner = makeRunner(ev.def.tree, ev.id, ev.args, ev.participants[0], `behavior/event/${ev.id}`);
+    ev.runner = makeRunner(ev.def.tree, ev.id, ev.args, ev.participants[0], `behavior/event/${ev.id}`, ev.def.whileSitting);
     if (ev.runner === null) { finish(ev, 'failure', 'unbound'); return; }
     for (const p of ps) p.current = { kind: 'event', ev };
     setEvent(ev, 'running');

@@ -71,4 +71,24 @@ describe('createActorTaskRunner', () => {
     expect(reach.status()).toBe('failure');
     expect(bodies.bob.calls.at(-1)).toMatchObject({ kind: 'stop', capability: 'ReachFor' });
   });
+
+  it('a GoTo for a seated actor stands up first, or fails when the event says so', () => {
+    for (const whileSitting of ['stand-first', 'fail'] as const) {
+      const { bodies, actors } = setup();
+      const r = createActorTaskRunner(actors, 'ann', { whileSitting });
+      const sit = r.start('SitDown', { seat: [0, 0.45, -0.5] }, undefined);
+      for (let i = 0; i < 20; i++) actors.get('ann')?.tick({ time: i / 30 });
+      expect(sit.status()).toBe('success');
+      const go = r.start('GoTo', { target: [3, 0, 3] }, undefined);
+      for (let i = 20; i < 60; i++) actors.get('ann')?.tick({ time: i / 30 });
+      const started = bodies.ann.calls.filter((c) => c.kind === 'start' && c.refused.length === 0).map((c) => c.capability);
+      if (whileSitting === 'fail') {
+        expect(go.status()).toBe('failure');
+        expect(started).toEqual(['SitDown']);
+      } else {
+        expect(go.status()).toBe('success');
+        expect(started).toEqual(['SitDown', 'StandUp', 'GoTo']);
+      }
+    }
+  });
 });
