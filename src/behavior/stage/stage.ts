@@ -28,6 +28,11 @@ export interface Stage {
   diagnostics(): Diagnostic[];
   /** Registers an actor with the scheduler (its position also serves seat choice). */
   addActor(reg: ActorRegistration): void;
+  /**
+   * Removes an actor: the scheduler fails its event and releases the others, and every
+   * affordance it is still using is terminated (its seat is freed once the task has ended).
+   */
+  removeActor(id: string): void;
   /** Every affordance handle a tree started, with its actor, in start order. */
   readonly affordances: readonly { readonly actor: string; readonly handle: AffordanceHandle }[];
   /** One behavior tick: the scheduler (actors, then trees), then the object world. */
@@ -53,14 +58,29 @@ export function createStage(opts: StageOptions): Stage {
     conditions: { ...createStageConditions(positionOf), ...opts.conditions },
     objectPoint: (id) => { const o = objects.get(id); return o === undefined ? undefined : [...o.position]; },
   });
+  const actorsById = new Map<string, ActorRegistration['actor']>();
+  /** Removed actors still winding down an affordance (a terminated walk must stop first). */
+  const draining = new Map<string, ActorRegistration['actor']>();
+  const usingAffordance = (id: string): boolean => started.some((s) => s.actor === id && s.handle.status() === 'running');
   const tick = (clock: BehaviorClock): void => {
+    for (const [id, actor] of draining) {
+      actor.tick(clock);
+      if (!usingAffordance(id)) draining.delete(id);
+    }
     scheduler.tick(clock);
     objects.tick({ time: clock.time });
   };
   return {
     scheduler, objects, affordances: started,
     diagnostics: () => [...objects.diagnostics, ...scheduler.diagnostics, ...started.flatMap((s) => s.handle.diagnostics)],
-    addActor(reg) { positions.set(reg.id, reg.position); scheduler.addActor(reg); },
+    addActor(reg) { positions.set(reg.id, reg.position); actorsById.set(reg.id, reg.actor); scheduler.addActor(reg); },
+    removeActor(id) {
+      for (const s of started) if (s.actor === id && s.handle.status() === 'running') s.handle.terminate();
+      const actor = actorsById.get(id);
+      if (actor !== undefined && usingAffordance(id)) draining.set(id, actor);
+      actorsById.delete(id);
+      scheduler.removeActor(id);
+    },
     tick,
     afterFrame(frame, time) { if (frame % 2 === 0) tick({ time }); },
   };

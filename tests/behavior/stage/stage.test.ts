@@ -53,6 +53,19 @@ describe('the stage wires UseAffordance to the smart objects', () => {
     expect(c.stage.affordances.map((x) => x.handle.trace.join('>'))).toEqual(Array(4).fill('approach>align>sit>report'));
   });
 
+  it('removing an actor mid-approach ends its affordance and frees the seat it reserved', () => {
+    const c = cast([chair('c1')], { a: { at: [0, 0, 3] } }, [sitOn('onChair', 'c1')]);
+    const ev = c.stage.scheduler.startEvent({ id: 'onChair', tree: 'onChair', args: { who: 'a' } });
+    c.run(3);
+    expect(c.stage.objects.occupants('c1')).toEqual(['a']);
+    expect(c.stage.affordances[0].handle.status()).toBe('running');
+    c.stage.removeActor('a');
+    c.run(10);
+    expect(c.stage.affordances[0].handle.status()).toBe('failure');
+    expect(c.stage.objects.occupants('c1')).toEqual([null]);
+    expect(c.stage.scheduler.event(ev)?.status).toBe('failure');
+  });
+
   it('an unknown object fails the leaf with behavior/unknown-object', () => {
     const c = cast([chair('c1')], { a: { at: [0, 0, 0] } }, [sitOn('onSofa', 'sofa')]);
     const ev = c.stage.scheduler.startEvent({ id: 'sofa', tree: 'onSofa', args: { who: 'a' } });
