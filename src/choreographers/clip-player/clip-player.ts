@@ -8,7 +8,7 @@
  * non-looping clip reached its end), "stopped" or "empty".
  */
 import type { BoundClip, SampledClip } from '../../core/clip/index.ts';
-import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
+import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type ChoreographerType, type FrameContext, type Message } from '../../core/coordinator/index.ts';
 import type { Pose } from '../../core/pose/index.ts';
 import { namedMask } from '../../core/skeleton/index.ts';
 import { z } from '../../core/zod.ts';
@@ -40,18 +40,13 @@ export interface ClipPlayerState {
   started: boolean;
 }
 
-interface EventMessage extends Message {
-  readonly type: 'clipEvent';
-  readonly data: { readonly clip: string; readonly event: string; readonly time: number; readonly choreographer: string };
-}
-
 class ClipPlayer implements Choreographer {
   readonly state: ClipPlayerState;
   /** The clip `state.clip` names, resolved when the name changes (never per frame). */
   private currentName = '';
   private current: SampledClip | null = null;
-  private currentEvents: readonly EventMessage[] = [];
-  private readonly events = new Map<string, EventMessage[]>();
+  private currentEvents: readonly ClipEventMessage[] = [];
+  private readonly events = new Map<string, ClipEventMessage[]>();
 
   constructor(
     private readonly params: ClipPlayerParams,
@@ -81,9 +76,7 @@ class ClipPlayer implements Choreographer {
     let events = this.events.get(name);
     if (!events) {
       const id = this.bind.id;
-      events = (this.current?.bound.clip.events ?? []).map((e) => ({
-        type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: id },
-      }) as EventMessage);
+      events = clipEventMessages(name, this.current?.bound.clip.events, id);
       this.events.set(name, events);
     }
     this.currentEvents = events;

@@ -19,7 +19,7 @@
  * not in the library; reported as choreographer/unknown-clip).
  */
 import type { SampledClip } from '../../core/clip/index.ts';
-import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
+import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type ChoreographerType, type FrameContext, type Message } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
 import { createPose, setRestPose, type Pose } from '../../core/pose/index.ts';
 import { maskJointList, namedMask } from '../../core/skeleton/index.ts';
@@ -90,9 +90,6 @@ export interface GestureState {
   hasLast: boolean;
 }
 
-interface EventMessage extends Message {
-  readonly data: { readonly clip: string; readonly event: string; readonly time: number; readonly choreographer: string };
-}
 interface EndedMessage extends Message {
   readonly data: { readonly clip: string; readonly choreographer: string };
 }
@@ -117,7 +114,7 @@ class Gesture implements Choreographer {
   readonly state: GestureState;
   private readonly joints: Int16Array;
   private readonly clips = new Map<string, SampledClip>();
-  private readonly events = new Map<string, EventMessage[]>();
+  private readonly events = new Map<string, ClipEventMessage[]>();
   private readonly ended = new Map<string, EndedMessage>();
   private readonly rest: SampledClip | null;
   private readonly poseA: Pose;
@@ -149,9 +146,7 @@ class Gesture implements Choreographer {
     if (!c) return false;
     const id = this.bind.id;
     this.clips.set(name, c);
-    this.events.set(name, (c.bound.clip.events ?? []).map((e) => ({
-      type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: id },
-    })));
+    this.events.set(name, clipEventMessages(name, c.bound.clip.events, id));
     this.ended.set(name, { type: 'gestureEnded', data: { clip: name, choreographer: id } });
     return true;
   }

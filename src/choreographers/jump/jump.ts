@@ -22,7 +22,7 @@
  * 'failed' (the landing point is farther than maxDistance, or the clip is missing).
  */
 import type { SampledClip } from '../../core/clip/index.ts';
-import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
+import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type ChoreographerType, type FrameContext, type Message } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
 import { createPose, type Pose } from '../../core/pose/index.ts';
 import { computeWorldTransforms, namedMask } from '../../core/skeleton/index.ts';
@@ -70,14 +70,10 @@ export interface JumpState {
   num: Float64Array;
 }
 
-interface EventMessage extends Message {
-  readonly data: { readonly clip: string; readonly event: string; readonly time: number; readonly choreographer: string };
-}
-
 class Jump implements Choreographer {
   readonly state: JumpState = { phase: 'idle', mode: 'target', hasHeading: false, num: new Float64Array(J_COUNT) };
   private readonly clip: SampledClip | null;
-  private readonly events: EventMessage[];
+  private readonly events: ClipEventMessage[];
   private readonly started: Message;
   private readonly ended: Message;
   private readonly at = { time: 0 };
@@ -94,7 +90,7 @@ class Jump implements Choreographer {
     this.started = { type: 'jumpStarted', data: { choreographer: id } };
     this.ended = { type: 'jumpEnded', data: { choreographer: id } };
     const c = this.clip;
-    this.events = (c?.bound.clip.events ?? []).map((e) => ({ type: 'clipEvent', data: { clip: params.clip, event: e.name, time: e.time, choreographer: id } }));
+    this.events = clipEventMessages(params.clip, c?.bound.clip.events, id);
     const ev = (name: string): number => c?.bound.clip.events?.find((e) => e.name === name)?.time ?? NaN;
     this.takeoff = ev('takeoff');
     this.land = ev('land');

@@ -9,7 +9,7 @@
  * Messages: none. Status: 'idle' | 'walking' | 'running' | 'turning'.
  */
 import type { ClipDef, SampledClip } from '../../core/clip/index.ts';
-import type { BindContext, Choreographer, FrameContext, Message } from '../../core/coordinator/index.ts';
+import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type FrameContext, type Message } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
 import { blendPoses, createBlendLayout, createBlendScratch, createPose, type BlendLayout, type BlendScratch, type Pose } from '../../core/pose/index.ts';
 import { namedMask } from '../../core/skeleton/index.ts';
@@ -28,11 +28,6 @@ const MAX_SPEED = 12;
 /** Offsets of the numeric params in `Locomotion.num`, and of this frame's values in `Locomotion.f`. */
 const N_MIN_RATE = 0, N_MAX_RATE = 1, N_WEIGHT_T = 2, N_WEIGHT_RATE = 3, N_RUN = 4, N_HYST = 5, N_TURN_MAX = 6;
 const F_SIN = 0, F_COS = 1, F_DT = 2, F_SPEED = 3, F_W = 4, F_CYCLE = 5, F_FROM = 6, F_TO = 7;
-
-interface EventMessage extends Message {
-  readonly type: 'clipEvent';
-  readonly data: { readonly clip: string; readonly event: string; readonly time: number; readonly choreographer: string };
-}
 
 const IS_RUNNING_TRUE: Message = { type: 'IsRunning', data: { value: true } };
 const IS_RUNNING_FALSE: Message = { type: 'IsRunning', data: { value: false } };
@@ -53,7 +48,7 @@ export class Locomotion implements Choreographer {
   private readonly nContacts: Int8Array;
   /** Per slot: event phases and their messages. */
   private readonly eventPhase: Float64Array[] = [];
-  private readonly eventMsg: EventMessage[][] = [];
+  private readonly eventMsg: ClipEventMessage[][] = [];
   /** Scratch: target weights, blend-space input, the time a clip is sampled at. */
   private readonly target = new Float64Array(SLOT_COUNT);
   private readonly bsIn = new Float64Array(4);
@@ -115,9 +110,7 @@ export class Locomotion implements Choreographer {
     });
     const events = d > 0 ? (clip?.events ?? []) : [];
     this.eventPhase.push(Float64Array.from(events, (e) => e.time / d));
-    this.eventMsg.push(events.map((e) => ({
-      type: 'clipEvent', data: { clip: clip?.name ?? '', event: e.name, time: e.time, choreographer: this.bind.id },
-    }) as EventMessage));
+    this.eventMsg.push(clipEventMessages(clip?.name ?? '', events, this.bind.id));
   }
 
   update(frame: FrameContext, shadow: Pose): void {

@@ -19,7 +19,7 @@
  * again, until the next request) or 'failed' (the seat was too far: reason 'tooFar').
  */
 import type { SampledClip } from '../../core/clip/index.ts';
-import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
+import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type ChoreographerType, type FrameContext, type Message } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
 import { createPose, setRestPose, type Pose } from '../../core/pose/index.ts';
 import { computeWorldTransforms, maskJointList, namedMask } from '../../core/skeleton/index.ts';
@@ -87,10 +87,6 @@ export interface SitState {
   hasLast: boolean;
 }
 
-interface EventMessage extends Message {
-  readonly data: { readonly clip: string; readonly event: string; readonly time: number; readonly choreographer: string };
-}
-
 /** The measured seat geometry (model space of the clip, metres). */
 interface Geometry { seatBack: number; hipsAboveSeat: number; hipsX: number; hipsZ: number; }
 
@@ -100,8 +96,8 @@ class Sit implements Choreographer {
   private readonly down: SampledClip | null;
   private readonly idle: SampledClip | null;
   private readonly up: SampledClip | null;
-  private readonly downEvents: EventMessage[];
-  private readonly upEvents: EventMessage[];
+  private readonly downEvents: ClipEventMessage[];
+  private readonly upEvents: ClipEventMessage[];
   private readonly geo: Geometry;
   private readonly poseA: Pose;
   private readonly poseB: Pose;
@@ -135,9 +131,9 @@ class Sit implements Choreographer {
     return c;
   }
 
-  private eventsOf(c: SampledClip | null, name: string): EventMessage[] {
+  private eventsOf(c: SampledClip | null, name: string): ClipEventMessage[] {
     const id = this.bind.id;
-    return (c?.bound.clip.events ?? []).map((e) => ({ type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: id } }));
+    return clipEventMessages(name, c?.bound.clip.events, id);
   }
 
   /** The seated hips relative to the root, from the sit-down clip's last frame. Bind-time. */

@@ -17,7 +17,7 @@
  * original start on the mixer's clock).
  */
 import { AnimationMixer, LoopOnce, LoopRepeat, type AnimationAction, type Bone } from 'three';
-import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message } from '../../core/coordinator/index.ts';
+import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type ChoreographerType, type FrameContext, type Message } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
 import type { Pose } from '../../core/pose/index.ts';
 import { namedMask } from '../../core/skeleton/index.ts';
@@ -64,20 +64,15 @@ export interface ThreeMixerState {
   serial: number;
 }
 
-interface EventMessage extends Message {
-  readonly type: 'clipEvent';
-  readonly data: { readonly clip: string; readonly event: string; readonly time: number; readonly choreographer: string };
-}
-
 class ThreeMixerAdapter implements Choreographer {
   readonly state: ThreeMixerState;
   private readonly bones: Bone[];
   private readonly mixer: AnimationMixer;
   private readonly actions = new Map<string, AnimationAction>();
-  private readonly events = new Map<string, EventMessage[]>();
+  private readonly events = new Map<string, ClipEventMessage[]>();
   private current: AnimationAction | null = null;
   private fading: AnimationAction | null = null;
-  private currentEvents: readonly EventMessage[] = [];
+  private currentEvents: readonly ClipEventMessage[] = [];
   private currentDuration = 0;
   private currentLoops = false;
   private seenSerial = 0;
@@ -110,7 +105,7 @@ class ThreeMixerAdapter implements Choreographer {
     a.clampWhenFinished = true;
     this.actions.set(name, a);
     const id = this.bind.id;
-    this.events.set(name, (def.events ?? []).map((e) => ({ type: 'clipEvent', data: { clip: name, event: e.name, time: e.time, choreographer: id } }) as EventMessage));
+    this.events.set(name, clipEventMessages(name, def.events, id));
     return a;
   }
 

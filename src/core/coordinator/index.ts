@@ -3,5 +3,6 @@ export * from './choreographer.ts';
 export * from './pose-node-types.ts';
 export * from './message-bus.ts';
 export * from './plain-state.ts';
+export * from './clip-event-message.ts';
 export * from './coordinator.ts';
 export * from './standard-nodes/index.ts';
