@@ -7,6 +7,7 @@
  * turns those deltas into new local rotations for the three joints, keeping the end joint's
  * world rotation. Allocates: no (both).
  */
+import { qIdentity, qMultiply, qNormalize } from '../math/index.ts';
 
 /** Offsets into the solver's io array (relative to the offset passed in). */
 export const TWO_BONE = {
@@ -64,7 +65,7 @@ export function solveTwoBone(io: Float64Array, o: number): void {
   let d = Math.sqrt(tx * tx + ty * ty + tz * tz);
   io[o + 23] = la + lb > 0 ? d / (la + lb) : 0;
   if (!(la > 0) || !(lb > 0)) {
-    identityAt(io, o + 15); identityAt(io, o + 19);
+    qIdentity(io, o + 15); qIdentity(io, o + 19);
     return;
   }
   if (d > 1e-12) {
@@ -128,17 +129,13 @@ export function solveTwoBone(io: Float64Array, o: number): void {
  */
 export function twoBoneLocalRotations(io: Float64Array, o: number, rot: Float64Array, ro: number): void {
   // WA' = QA * WA; WB' = QB * QA * WB; LA = conj(P) WA'; LB = conj(WA') WB'; LC = conj(WB') WC
-  mul(rot, ro + 16, io, o + 15, rot, ro + 4); // temp WA' in LA
-  mul(rot, ro + 20, io, o + 15, rot, ro + 8); // QA * WB in LB
-  mul(rot, ro + 20, io, o + 19, rot, ro + 20); // WB' in LB
+  qMultiply(rot, ro + 16, io, o + 15, rot, ro + 4); // temp WA' in LA
+  qMultiply(rot, ro + 20, io, o + 15, rot, ro + 8); // QA * WB in LB
+  qMultiply(rot, ro + 20, io, o + 19, rot, ro + 20); // WB' in LB
   mulConjA(rot, ro + 24, rot, ro + 20, rot, ro + 12); // LC = conj(WB') WC
   mulConjA(rot, ro + 20, rot, ro + 16, rot, ro + 20); // LB = conj(WA') WB'
   mulConjA(rot, ro + 16, rot, ro + 0, rot, ro + 16); // LA = conj(P) WA'
-  normalizeAt(rot, ro + 16); normalizeAt(rot, ro + 20); normalizeAt(rot, ro + 24);
-}
-
-function identityAt(q: Float64Array, o: number): void {
-  q[o] = 0; q[o + 1] = 0; q[o + 2] = 0; q[o + 3] = 1;
+  qNormalize(rot, ro + 16, rot, ro + 16); qNormalize(rot, ro + 20, rot, ro + 20); qNormalize(rot, ro + 24, rot, ro + 24);
 }
 
 /** Scratch for {@link arcBetween}'s two directions (no double crosses a call). */
@@ -148,7 +145,7 @@ const ARC = new Float64Array(6);
 function arcBetween(q: Float64Array, o: number, uv: Float64Array): void {
   const ux = uv[0], uy = uv[1], uz = uv[2], vx = uv[3], vy = uv[4], vz = uv[5];
   const lu = Math.sqrt(ux * ux + uy * uy + uz * uz), lv = Math.sqrt(vx * vx + vy * vy + vz * vz);
-  if (!(lu > 1e-12) || !(lv > 1e-12)) { identityAt(q, o); return; }
+  if (!(lu > 1e-12) || !(lv > 1e-12)) { qIdentity(q, o); return; }
   const s = 1 / (lu * lv);
   const dot = (ux * vx + uy * vy + uz * vz) * s;
   let x = (uy * vz - uz * vy) * s, y = (uz * vx - ux * vz) * s, z = (ux * vy - uy * vx) * s;
@@ -162,16 +159,6 @@ function arcBetween(q: Float64Array, o: number, uv: Float64Array): void {
   q[o] = x * inv; q[o + 1] = y * inv; q[o + 2] = z * inv; q[o + 3] = w * inv;
 }
 
-/** out = a * b (out may alias either). */
-function mul(out: Float64Array, o: number, a: Float64Array, ao: number, b: Float64Array, bo: number): void {
-  const ax = a[ao], ay = a[ao + 1], az = a[ao + 2], aw = a[ao + 3];
-  const bx = b[bo], by = b[bo + 1], bz = b[bo + 2], bw = b[bo + 3];
-  out[o] = ax * bw + aw * bx + ay * bz - az * by;
-  out[o + 1] = ay * bw + aw * by + az * bx - ax * bz;
-  out[o + 2] = az * bw + aw * bz + ax * by - ay * bx;
-  out[o + 3] = aw * bw - ax * bx - ay * by - az * bz;
-}
-
 /** out = conj(a) * b (out may alias either). */
 function mulConjA(out: Float64Array, o: number, a: Float64Array, ao: number, b: Float64Array, bo: number): void {
   const ax = -a[ao], ay = -a[ao + 1], az = -a[ao + 2], aw = a[ao + 3];
@@ -182,9 +169,3 @@ function mulConjA(out: Float64Array, o: number, a: Float64Array, ao: number, b: 
   out[o + 3] = aw * bw - ax * bx - ay * by - az * bz;
 }
 
-function normalizeAt(q: Float64Array, o: number): void {
-  const l = Math.sqrt(q[o] * q[o] + q[o + 1] * q[o + 1] + q[o + 2] * q[o + 2] + q[o + 3] * q[o + 3]);
-  if (!(l > 0)) { identityAt(q, o); return; }
-  const inv = 1 / l;
-  q[o] *= inv; q[o + 1] *= inv; q[o + 2] *= inv; q[o + 3] *= inv;
-}
