@@ -81,8 +81,23 @@ export function qNlerp(out: Num, o: number, a: Num, ao: number, b: Num, bo: numb
   return qNormalize(out, o, out, o);
 }
 
+/** Scratch for {@link qSlerp}'s t. */
+const SLERP_T = new Float64Array(1);
+
 /** Spherical linear interpolation from a to b by t, along the shorter arc. */
 export function qSlerp(out: Num, o: number, a: Num, ao: number, b: Num, bo: number, t: number): Num {
+  SLERP_T[0] = t;
+  qSlerpAt(out, o, a, ao, b, bo, SLERP_T, 0);
+  return out;
+}
+
+/**
+ * {@link qSlerp} with t read from `t[ti]`, for per-frame code: no double crosses the call.
+ * Normalizes in double precision before it stores (out may be a Float32Array, and may alias
+ * a or b). Allocates: no.
+ */
+export function qSlerpAt(out: Num, o: number, a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number, t: ArrayLike<number>, ti: number): void {
+  const k = t[ti];
   const ax = a[ao], ay = a[ao + 1], az = a[ao + 2], aw = a[ao + 3];
   let bx = b[bo], by = b[bo + 1], bz = b[bo + 2], bw = b[bo + 3];
   let cos = ax * bx + ay * by + az * bz + aw * bw;
@@ -90,21 +105,21 @@ export function qSlerp(out: Num, o: number, a: Num, ao: number, b: Num, bo: numb
     cos = -cos;
     bx = -bx; by = -by; bz = -bz; bw = -bw;
   }
-  let ka: number, kb: number;
-  if (cos > 0.9995) {
-    ka = 1 - t;
-    kb = t;
-  } else {
+  let ka = 1 - k, kb = k;
+  if (cos < 0.9995) {
     const theta = Math.acos(cos);
     const inv = 1 / Math.sin(theta);
-    ka = Math.sin((1 - t) * theta) * inv;
-    kb = Math.sin(t * theta) * inv;
+    ka = Math.sin((1 - k) * theta) * inv;
+    kb = Math.sin(k * theta) * inv;
   }
-  out[o] = ax * ka + bx * kb;
-  out[o + 1] = ay * ka + by * kb;
-  out[o + 2] = az * ka + bz * kb;
-  out[o + 3] = aw * ka + bw * kb;
-  return qNormalize(out, o, out, o);
+  const x = ax * ka + bx * kb, y = ay * ka + by * kb, z = az * ka + bz * kb, w = aw * ka + bw * kb;
+  const len2 = x * x + y * y + z * z + w * w;
+  if (!(len2 > 0)) {
+    out[o] = 0; out[o + 1] = 0; out[o + 2] = 0; out[o + 3] = 1;
+    return;
+  }
+  const inv = 1 / Math.sqrt(len2);
+  out[o] = x * inv; out[o + 1] = y * inv; out[o + 2] = z * inv; out[o + 3] = w * inv;
 }
 
 /** out = rotation by `angle` radians about the axis (ax, ay, az), which need not be unit length. */

@@ -5,6 +5,7 @@
  * a joint faster than a given rate. Allocates: no; numbers travel in arrays so no double is
  * boxed across a call.
  */
+import { qSlerpAt } from '../math/index.ts';
 import type { Pose } from './pose.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
@@ -18,20 +19,7 @@ export function slerpPoses(out: Pose, a: Pose, b: Pose, joints: Int16Array, w: F
   const ar = a.r, br = b.r, or = out.r, at = a.t, bt = b.t, ot = out.t;
   for (let k = 0; k < joints.length; k++) {
     const j = joints[k], j4 = 4 * j, j3 = 3 * j;
-    const ax = ar[j4], ay = ar[j4 + 1], az = ar[j4 + 2], aw = ar[j4 + 3];
-    let bx = br[j4], by = br[j4 + 1], bz = br[j4 + 2], bw = br[j4 + 3];
-    let cos = ax * bx + ay * by + az * bz + aw * bw;
-    if (cos < 0) { cos = -cos; bx = -bx; by = -by; bz = -bz; bw = -bw; }
-    let ka = 1 - t, kb = t;
-    if (cos < 0.9995) {
-      const theta = Math.acos(cos);
-      const inv = 1 / Math.sin(theta);
-      ka = Math.sin((1 - t) * theta) * inv;
-      kb = Math.sin(t * theta) * inv;
-    }
-    const x = ax * ka + bx * kb, y = ay * ka + by * kb, z = az * ka + bz * kb, ww = aw * ka + bw * kb;
-    const n = 1 / Math.sqrt(x * x + y * y + z * z + ww * ww);
-    or[j4] = x * n; or[j4 + 1] = y * n; or[j4 + 2] = z * n; or[j4 + 3] = ww * n;
+    qSlerpAt(or, j4, ar, j4, br, j4, w, wo);
     ot[j3] = at[j3] + (bt[j3] - at[j3]) * t;
     ot[j3 + 1] = at[j3 + 1] + (bt[j3 + 1] - at[j3 + 1]) * t;
     ot[j3 + 2] = at[j3 + 2] + (bt[j3 + 2] - at[j3 + 2]) * t;
