@@ -9,25 +9,13 @@ import {
   createChoreographerRegistry, createCoordinator, createPoseNodeRegistry, type ChoreographerType, type Coordinator, type RootState,
 } from '../../../src/core/coordinator/index.ts';
 import { compilePoseGraph, validatePoseGraph, type PoseGraphDef } from '../../../src/core/posegraph/index.ts';
-import { computeWorldTransforms, namedMask, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
+import { computeWorldTransforms, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
 import { gazeType } from '../../../src/choreographers/gaze/index.ts';
-import { z } from '../../../src/core/zod.ts';
+import { fixedPoseType } from '../../helpers/fixed-pose-type.ts';
 
 export const DT = 1 / 60;
 export const RAD = 180 / Math.PI;
 
-/** A generator that writes `input` (local t and r of every joint) each frame. */
-export function fixedPoseType(input: { t: Float32Array; r: Float32Array }): ChoreographerType<object> {
-  return {
-    type: 'fixedPose', kind: 'generator', paramsSchema: z.strictObject({}),
-    defaultJoints: (skeleton) => namedMask(skeleton, 'fullBody'),
-    create: () => ({
-      state: {},
-      update(_frame, shadow) { shadow.t.set(input.t); shadow.r.set(input.r); },
-      receive() { /* none */ },
-    }),
-  };
-}
 
 export interface GazeRig {
   skeleton: SkeletonDef;

@@ -87,16 +87,7 @@ export function worldPoint(root: RootState, model: Float64Array, j: number): [nu
 }
 
 /** Angle in degrees between two unit quaternions (flat arrays), precise near zero. */
-export function angleDeg(a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number): number {
-  // conj(a) * b: its vector part's length and |w| give the angle without acos' loss near 1.
-  const ax = -a[ao], ay = -a[ao + 1], az = -a[ao + 2], aw = a[ao + 3];
-  const bx = b[bo], by = b[bo + 1], bz = b[bo + 2], bw = b[bo + 3];
-  const x = ax * bw + aw * bx + ay * bz - az * by;
-  const y = ay * bw + aw * by + az * bx - ax * bz;
-  const z = az * bw + aw * bz + ax * by - ay * bx;
-  const w = aw * bw - ax * bx - ay * by - az * bz;
-  return (2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w)) * 180) / Math.PI;
-}
+export { quatAngleDeg as angleDeg } from '../../helpers/quat.ts';
 
 /** Sends an impulse (N s, along the character's own axes) at joint `joint`'s current world position. */
 export function hit(rig: ReactionRig, joint: string, local: readonly [number, number, number]): boolean {

@@ -10,10 +10,10 @@ import {
   createChoreographerRegistry, createCoordinator, createPoseNodeRegistry, type ChoreographerType, type Coordinator, type RootState,
 } from '../../../src/core/coordinator/index.ts';
 import { compilePoseGraph, validatePoseGraph, type PoseGraphDef } from '../../../src/core/posegraph/index.ts';
-import { computeWorldTransforms, namedMask, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
+import { computeWorldTransforms, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
 import { reachType } from '../../../src/choreographers/reach/index.ts';
-import { z } from '../../../src/core/zod.ts';
 import type { Rng } from '../../helpers/rng.ts';
+import { fixedPoseType } from '../../helpers/fixed-pose-type.ts';
 
 export const DT = 1 / 60;
 export const RAD = 180 / Math.PI;
@@ -23,17 +23,6 @@ type V = [number, number, number];
 /** The default limits, degrees (as documented in reach-params.ts). */
 export const LIMITS = { shoulderSwing: 20, shoulderTwist: 10, upperSwing: 130, upperTwist: 90, elbowMin: 0, elbowMax: 150 };
 
-function fixedPoseType(input: { t: Float32Array; r: Float32Array }): ChoreographerType<object> {
-  return {
-    type: 'fixedPose', kind: 'generator', paramsSchema: z.strictObject({}),
-    defaultJoints: (skeleton) => namedMask(skeleton, 'fullBody'),
-    create: () => ({
-      state: {},
-      update(_frame, shadow) { shadow.t.set(input.t); shadow.r.set(input.r); },
-      receive() { /* none */ },
-    }),
-  };
-}
 
 export interface ReachRig {
   skeleton: SkeletonDef;

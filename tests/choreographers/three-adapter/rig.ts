@@ -68,15 +68,7 @@ export class Stepper {
 }
 
 /** Angle in degrees between two unit quaternions (flat arrays), precise near zero. */
-export function angleDeg(a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number): number {
-  const ax = -a[ao], ay = -a[ao + 1], az = -a[ao + 2], aw = a[ao + 3];
-  const bx = b[bo], by = b[bo + 1], bz = b[bo + 2], bw = b[bo + 3];
-  const x = ax * bw + aw * bx + ay * bz - az * by;
-  const y = ay * bw + aw * by + az * bx - ax * bz;
-  const z = az * bw + aw * bz + ax * by - ay * bx;
-  const w = aw * bw - ax * bx - ay * by - az * bz;
-  return (2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w)) * 180) / Math.PI;
-}
+export { quatAngleDeg as angleDeg } from '../../helpers/quat.ts';
 
 /** Same bytes. */
 export function sameBits(a: Float32Array, b: Float32Array): boolean {
