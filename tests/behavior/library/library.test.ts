@@ -48,7 +48,7 @@ describe('the behavior library documents', () => {
   it('every tree validates as one library, with the file named after its id', () => {
     const lib = library();
     expect(Object.keys(lib).sort()).toEqual(trees.map((t) => t.file.replace(/\.json$/, '')).sort());
-    expect(Object.keys(lib)).toEqual(expect.arrayContaining(['conversation', 'hand-over', 'chase', 'flee', 'find-seat', 'wander', 'phone-wander', 'idle']));
+    expect(Object.keys(lib)).toEqual(expect.arrayContaining(['conversation', 'hand-over', 'chase', 'flee', 'find-seat', 'wander', 'phone-wander', 'phone-call', 'idle']));
   });
 
   it('every tree\'s references resolve in the sample scene', () => {

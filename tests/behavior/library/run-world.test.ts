@@ -5,6 +5,8 @@
  * within a minute of simulated time, takes at least one call (the phone-to-ear gesture while
  * saying its line); the idle tree keeps a fourth actor in place. The hand-over event moves
  * the phone from its holder to the receiver after both gestures; the chase event ends near.
+ * A phone call while wandering: a message from the page starts the phone-call event for a
+ * wanderer, whose walk is terminated; it answers and then wanders on (its personal tree again).
  */
 import { describe, expect, it } from 'vitest';
 import { phone } from '../../../src/behavior/objects/index.ts';
@@ -74,5 +76,37 @@ describe('library trees on real characters', () => {
     expect(tw.chars.bob.body.speech().map((s) => s.text)).toEqual(['Thanks!']);
     const d = tw.chars.dog.body.character.root.position, c = tw.chars.cat.body.character.root.position;
     expect(Math.hypot(d[0] - c[0], d[2] - c[2])).toBeLessThanOrEqual(1.2);
+  }, 120_000);
+
+  it('a phone call while wandering: a message starts the call, then the walk goes on', async () => {
+    const tw = await createTestWorld({ cat: [-5, 0, 5], dan: [5, 0, -5] }, 11);
+    const stage = createStage({ registry: createNodeRegistry(), library: libraryTrees(), seed: 11 });
+    const spots = { p1: [-8, 0, 4], p2: [-2, 0, 4], p3: [-2, 0, 8], p4: [-8, 0, 8] };
+    for (const id of ['cat', 'dan']) {
+      const { body, actor } = tw.chars[id];
+      stage.addActor({ id, actor, position: () => Array.from(body.character.root.position), personal: { tree: 'wander', args: spots } });
+    }
+    const call = libraryJson('events/phone-call.json') as object;
+    stage.scheduler.addTrigger({ id: 'ring', kind: 'message', name: 'ring', event: { ...call, bindings: [{ param: 'callee', actor: 'cat' }] } } as Parameters<typeof stage.scheduler.addTrigger>[0]);
+    const run = (frames: number) => { for (let f = 0; f < frames; f++) { tw.world.step(1); stage.afterFrame(tw.world.frame, tw.world.time); } };
+    run(120); // both are walking their legs
+    const speed = () => Math.hypot(tw.chars.cat.body.character.root.velocity[0], tw.chars.cat.body.character.root.velocity[2]);
+    expect(speed()).toBeGreaterThan(0.3);
+    stage.scheduler.message('ring');
+    run(60);
+    expect(stage.scheduler.processState('cat')).toBe('inEvent');
+    expect(stage.scheduler.processState('dan')).toBe('running');
+    run(480);
+    expect(stage.diagnostics()).toEqual([]);
+    const ends = stage.scheduler.log.filter((l) => 'kind' in l && l.kind === 'event' && l.event.startsWith('phone-call#'));
+    expect(ends.map((l) => ('status' in l ? l.status : ''))).toEqual(['waiting', 'preempting', 'running', 'success']);
+    expect(tw.chars.cat.body.speech().map((s) => s.text)).toEqual(['Oh, my phone.', 'Hi! No, I can talk. I\'m just walking around.', 'Bye!']);
+    expect(tw.chars.cat.actor.log.some((l) => l.capability === 'Gesture' && l.status === 'success')).toBe(true);
+    // back to wandering: the personal tree runs again and the walk goes on
+    expect(stage.scheduler.processState('cat')).toBe('running');
+    const at = Array.from(tw.chars.cat.body.character.root.position);
+    run(240);
+    const now = tw.chars.cat.body.character.root.position;
+    expect(Math.hypot(now[0] - at[0], now[2] - at[2])).toBeGreaterThan(0.5);
   }, 120_000);
 });
