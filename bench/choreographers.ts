@@ -142,7 +142,7 @@ const CASES: readonly Case[] = [
 function buildWorld(c: Case, n: number, registry: ReturnType<typeof createStandardRegistry>, clips: ReturnType<typeof createClipLibrary>): World {
   const type = c.graph === 'default' ? defaultType : { id: 'bench', skeleton: { builtin: 'referenceHumanoid' }, posegraph: c.graph };
   return createWorld({
-    kind: 'adapt-scene', schemaVersion: 1, seed: 3,
+    seed: 3,
     characterTypes: [type],
     characters: Array.from({ length: n }, (_, i) => ({ id: `c${String(i).padStart(5, '0')}`, type: type.id, position: [(i % 40) * 8, 0, Math.floor(i / 40) * 8] })),
   }, { registry, clips, poseKernel: 'wasm' });

@@ -50,7 +50,7 @@ const defaultType = JSON.parse(readFileSync(new URL('../public/assets/character-
 const bindings = CapabilityBindingsSchema.parse(defaultType.capabilities);
 const places: Record<string, [number, number, number]> = { ann: [-2, 0, 0], bob: [2, 0, 0] };
 const scene = {
-  kind: 'adapt-scene', schemaVersion: 1, seed,
+  seed,
   environment: { navigator: 'simple', ground: { min: [-10, -10], max: [10, 10] } },
   characterTypes: [defaultType],
   characters: Object.entries(places).map(([id, position]) => ({ id, type: defaultType.id, position, heading: 0, nav: { goals: [] } })),

@@ -1,35 +1,57 @@
 /**
- * `npm run scenario -- <scene.json> [--duration S] [--json]`: runs a scene headless in Node,
- * without rendering, at the world's fixed rate, for S simulated seconds (default 600) or until
- * every character with goals has reached its last goal (or failed), and prints SteerBench-style
- * metrics (src/core/nav/nav-metrics.ts). With --json it prints one JSON object:
+ * `npm run scenario -- <scene.json> [--frames N --hash] [--duration S] [--json]`: runs a
+ * scene document headless in Node, without rendering, at the world's fixed rate, behavior
+ * included (src/runtime/scene: createSceneSimulation over the standard environment).
+ *
+ * With --frames N (default 600 with --hash), it runs N frames and, with --hash, prints the
+ * pose hash (DESIGN.md section 8, 8 hex digits) as its last line.
+ *
+ * Otherwise it is the navigation scenario runner: it runs for S simulated seconds (default
+ * 600) or until every character with goals has reached its last goal (or failed) and prints
+ * SteerBench-style metrics (src/core/nav/nav-metrics.ts). With --json it prints one JSON object:
  *   {"agents":N,"arrived":K,"simSeconds":...,"agentCollisions":C,"obstacleCollisions":O,
  *    "meanTimeToGoalS":...,"meanPathRatio":...,"energy":...,"wallMsPerFrame":...}
  * (the table also shows failures, the largest overlap and the longest path wait). Exit
- * status 0 when every agent arrived, 3 when some did not. The whole world steps (coordinators
- * too), so wallMsPerFrame is the cost of a frame of the scene. Mesh files the environment
- * names are read relative to the scene file (OBJ; glTF needs the asset pipeline).
+ * status 0 when every agent arrived, 3 when some did not.
+ *
+ * --workers K asks for K pose workers; the main thread (K = 0) is what runs today.
+ * Mesh files the environment names are read relative to the scene file (OBJ; glTF needs
+ * the asset pipeline). A scene that fails validation exits 1 with its diagnostics.
  */
 import { readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
-import { createDemoClips, createStandardRegistry } from '../src/choreographers/index.ts';
+import { parseArgs } from 'node:util';
+import { jsonPath } from '../src/core/diagnostics/index.ts';
 import { readObj, runNavScenario, type NavMeshResolver } from '../src/core/nav/index.ts';
-import { validateScene } from '../src/core/scene/index.ts';
-import { createWorld } from '../src/core/world/index.ts';
-import { initRecast, recastNavigatorFactory } from '../src/nav-recast/index.ts';
+import { createSceneSimulation, loadStandardEnv, validateSceneDocument } from '../src/runtime/scene/index.ts';
 
+const USAGE = 'usage: npm run scenario -- <scene.json> [--frames N] [--hash] [--workers K] [--duration S] [--json]';
 function usage(message: string): never {
-  console.error(`scenario: ${message}\nusage: npm run scenario -- <scene.json> [--duration S] [--json]`);
+  console.error(`scenario: ${message}\n${USAGE}`);
   process.exit(2);
 }
 
-const args = process.argv.slice(2);
-const json = args.includes('--json');
-const di = args.indexOf('--duration');
-const duration = di >= 0 ? Number(args[di + 1]) : 600;
+let parsed;
+try {
+  parsed = parseArgs({
+    allowPositionals: true,
+    options: { frames: { type: 'string' }, hash: { type: 'boolean', default: false }, workers: { type: 'string' }, duration: { type: 'string' }, json: { type: 'boolean', default: false } },
+  });
+} catch (e) {
+  usage((e as Error).message);
+}
+const { values, positionals } = parsed;
+const file = positionals[0];
+if (file === undefined) usage('no scene file given');
+const count = (name: string, text: string | undefined, fallback: number): number => {
+  const n = text === undefined ? fallback : Number(text);
+  if (!Number.isInteger(n) || n < 0) usage(`--${name} needs a whole number, not "${text}"`);
+  return n;
+};
+const workers = count('workers', values.workers, 0);
+if (workers > 0) usage(`--workers ${workers}: pose workers are not built yet; this runs on the main thread (--workers 0)`);
+const duration = values.duration === undefined ? 600 : Number(values.duration);
 if (!(duration > 0)) usage('--duration needs a positive number of seconds');
-const file = args.find((a, i) => !a.startsWith('--') && (di < 0 || i !== di + 1));
-if (!file) usage('no scene file given');
 
 let doc: unknown;
 try {
@@ -37,10 +59,10 @@ try {
 } catch (e) {
   usage(`cannot read ${file}: ${(e as Error).message}`);
 }
-const registry = createStandardRegistry();
-const v = validateScene(doc, registry);
+const env = await loadStandardEnv();
+const v = validateSceneDocument(doc, env.validation);
 if (!v.ok) {
-  for (const d of v.diagnostics) console.error(`${d.code} at ${d.path.join('.')}: ${d.message}`);
+  for (const d of v.diagnostics) console.error(`${d.code} at ${jsonPath(d.path)}: ${d.message}`);
   process.exit(1);
 }
 const base = dirname(resolve(file));
@@ -53,30 +75,42 @@ const resolveMesh: NavMeshResolver = (src, format) => {
     return { error: (e as Error).message };
   }
 };
+const sim = createSceneSimulation(v.scene, v.library, { ...env.simulation, navigation: { ...env.simulation.navigation, resolveMesh } });
+const nav = sim.world.navigation;
+for (const d of nav?.diagnostics ?? []) console.error(`${d.severity} ${d.code} at ${jsonPath(d.path)}: ${d.message}`);
 
-await initRecast();
-const world = createWorld(v.scene, { registry, clips: createDemoClips(), navigation: { navigators: { recast: recastNavigatorFactory }, resolveMesh } });
-const nav = world.navigation;
-for (const d of nav?.diagnostics ?? []) console.error(`${d.severity} ${d.code} at ${d.path.join('.')}: ${d.message}`);
-if (!nav?.layer) {
-  console.error('scenario: the scene has no running navigation (no environment, or the build failed)');
-  process.exit(1);
-}
-const m = runNavScenario(nav.layer, { durationS: duration, rate: world.rate, boxes: v.scene.environment?.boxes ?? [], step: () => world.step(1), now: () => performance.now() });
-world.dispose();
-if (json) {
-  // Exactly the fields issue 5 names, in its order (the table shows the extra ones too).
-  const { agents, arrived, simSeconds, agentCollisions, obstacleCollisions, meanTimeToGoalS, meanPathRatio, energy, wallMsPerFrame } = m;
-  console.log(JSON.stringify({ agents, arrived, simSeconds, agentCollisions, obstacleCollisions, meanTimeToGoalS, meanPathRatio, energy, wallMsPerFrame }));
+if (values.hash || values.frames !== undefined) {
+  const frames = count('frames', values.frames, 600);
+  const t0 = performance.now();
+  sim.step(frames);
+  const ms = performance.now() - t0;
+  for (const d of sim.diagnostics()) console.error(`${d.severity} ${d.code} at ${jsonPath(d.path)}: ${d.message}`);
+  const hash = sim.poseHash();
+  sim.dispose();
+  console.log(`scenario ${file}: ${frames} frames, ${v.scene.characters.length} characters, ${(ms / Math.max(frames, 1)).toFixed(3)} ms per frame, main thread`);
+  if (values.hash) console.log(hash.toString(16).padStart(8, '0'));
 } else {
-  const rows: [string, string][] = [
-    ['agents', `${m.agents}`], ['arrived', `${m.arrived}`], ['failed', `${m.failed}`], ['simulated', `${m.simSeconds.toFixed(2)} s`],
-    ['agent collisions', `${m.agentCollisions}`], ['obstacle collisions', `${m.obstacleCollisions}`],
-    ['mean time to goal', `${m.meanTimeToGoalS.toFixed(2)} s`], ['mean path ratio', m.meanPathRatio.toFixed(3)],
-    ['energy (per agent)', `${m.energy.toFixed(1)} J/kg`], ['largest overlap', `${(100 * m.maxOverlap).toFixed(1)} % of the radii sum`],
-    ['longest path wait', `${m.maxPathWaitFrames} frames`], ['wall time', `${m.wallMsPerFrame.toFixed(3)} ms per frame`],
-  ];
-  console.log(`scenario ${file}`);
-  for (const [k, val] of rows) console.log(`  ${k.padEnd(22)} ${val}`);
+  if (!nav?.layer) {
+    console.error('scenario: the scene has no running navigation (no environment, or the build failed); use --frames N to just run it');
+    process.exit(1);
+  }
+  const world = sim.world;
+  const m = runNavScenario(nav.layer, { durationS: duration, rate: world.rate, boxes: v.scene.environment?.boxes ?? [], step: () => sim.step(1), now: () => performance.now() });
+  sim.dispose();
+  if (values.json) {
+    // Exactly the fields issue 5 names, in its order (the table shows the extra ones too).
+    const { agents, arrived, simSeconds, agentCollisions, obstacleCollisions, meanTimeToGoalS, meanPathRatio, energy, wallMsPerFrame } = m;
+    console.log(JSON.stringify({ agents, arrived, simSeconds, agentCollisions, obstacleCollisions, meanTimeToGoalS, meanPathRatio, energy, wallMsPerFrame }));
+  } else {
+    const rows: [string, string][] = [
+      ['agents', `${m.agents}`], ['arrived', `${m.arrived}`], ['failed', `${m.failed}`], ['simulated', `${m.simSeconds.toFixed(2)} s`],
+      ['agent collisions', `${m.agentCollisions}`], ['obstacle collisions', `${m.obstacleCollisions}`],
+      ['mean time to goal', `${m.meanTimeToGoalS.toFixed(2)} s`], ['mean path ratio', m.meanPathRatio.toFixed(3)],
+      ['energy (per agent)', `${m.energy.toFixed(1)} J/kg`], ['largest overlap', `${(100 * m.maxOverlap).toFixed(1)} % of the radii sum`],
+      ['longest path wait', `${m.maxPathWaitFrames} frames`], ['wall time', `${m.wallMsPerFrame.toFixed(3)} ms per frame`],
+    ];
+    console.log(`scenario ${file}`);
+    for (const [k, val] of rows) console.log(`  ${k.padEnd(22)} ${val}`);
+  }
+  process.exitCode = m.arrived === m.agents ? 0 : 3;
 }
-process.exitCode = m.arrived === m.agents ? 0 : 3;

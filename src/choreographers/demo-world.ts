@@ -5,7 +5,7 @@
  */
 import { createClipLibrary, type ClipLibrary } from '../core/clip/index.ts';
 import type { PoseGraphDef } from '../core/posegraph/index.ts';
-import type { SceneInput } from '../core/scene/index.ts';
+import type { WorldSceneInput } from '../core/scene/index.ts';
 import { createWorld, type World } from '../core/world/index.ts';
 import { createDemoIdleClip, createDemoWaveClip } from './demo-clips.ts';
 import { createStandardRegistry } from './standard-registry.ts';
@@ -40,11 +40,9 @@ export function createDemoPoseGraph(): PoseGraphDef {
   };
 }
 
-/** The demo scene document with one character. */
-export function createDemoScene(seed = 1): SceneInput {
+/** The demo world scene with one character. */
+export function createDemoScene(seed = 1): WorldSceneInput {
   return {
-    kind: 'adapt-scene',
-    schemaVersion: 1,
     seed,
     characterTypes: [{ id: 'demo-humanoid', skeleton: { builtin: 'referenceHumanoid' }, posegraph: createDemoPoseGraph() }],
     characters: [{ id: 'ada', type: 'demo-humanoid', position: [0, 0, 0], heading: 0 }],

@@ -43,7 +43,7 @@ export interface AllocationRun {
 export async function expectNoAllocation(run: AllocationRun): Promise<void> {
   const { poseKernel, characters, frames } = run;
   const scene = {
-    kind: 'adapt-scene', schemaVersion: 1, seed: 7,
+    seed: 7,
     characterTypes: [{ id: 't', skeleton: { builtin: 'referenceHumanoid' }, posegraph: graphWithEveryNodeKind() }],
     characters: Array.from({ length: characters }, (_, i) => ({ id: `c${String(i).padStart(3, '0')}`, type: 't', position: [i % 8, 0, Math.floor(i / 8)] })),
   };

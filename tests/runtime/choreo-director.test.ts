@@ -8,7 +8,7 @@ import { beforeAll, describe, expect, test } from 'vitest';
 import { createBuiltinClips, sitGeometry } from '../../src/assets/clips/index.ts';
 import { createStandardRegistry, loadRapier, type RapierModule } from '../../src/choreographers/index.ts';
 import { createClipLibrary } from '../../src/core/clip/index.ts';
-import { validateScene } from '../../src/core/scene/index.ts';
+import { validateWorldScene } from '../../src/core/scene/index.ts';
 import { createReferenceHumanoid } from '../../src/core/skeleton/index.ts';
 import { createChoreoDirector, type CharacterTypeDoc, type DemoSolo } from '../../src/runtime/choreo-demo/choreo-director.ts';
 
@@ -33,8 +33,8 @@ function toesHeights(d: ReturnType<typeof director>): number[] {
 
 describe('the default character type', () => {
   test('validates against the standard registry, capabilities included', () => {
-    const v = validateScene({
-      kind: 'adapt-scene', schemaVersion: 1, seed: 1, characterTypes: [defaultType], characters: [{ id: 'a', type: defaultType.id }],
+    const v = validateWorldScene({
+      seed: 1, characterTypes: [defaultType], characters: [{ id: 'a', type: defaultType.id }],
     }, createStandardRegistry({ rapier }));
     expect(v.diagnostics).toEqual([]);
     expect(v.ok).toBe(true);
@@ -44,8 +44,8 @@ describe('the default character type', () => {
     const bad = structuredClone(defaultType) as { posegraph: { nodes: { id: string; params?: object }[] } };
     bad.posegraph.nodes.find((n) => n.id === 'gaze')!.params = { reactionTime: 1.5 };
     bad.posegraph.nodes.find((n) => n.id === 'reach')!.params = { maxIterations: 500 };
-    const v = validateScene({
-      kind: 'adapt-scene', schemaVersion: 1, seed: 1, characterTypes: [bad], characters: [{ id: 'a', type: defaultType.id }],
+    const v = validateWorldScene({
+      seed: 1, characterTypes: [bad], characters: [{ id: 'a', type: defaultType.id }],
     }, createStandardRegistry({ rapier }));
     expect(v.ok).toBe(false);
     const params = v.diagnostics.filter((d) => d.code === 'posegraph/choreographer-params');

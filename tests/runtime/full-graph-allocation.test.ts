@@ -18,7 +18,7 @@ const defaultType = JSON.parse(readFileSync(new URL('../../public/assets/charact
 
 test('the full default graph, walking, gazing, reaching and waving, allocates nothing per frame', async () => {
   const world = createWorld({
-    kind: 'adapt-scene', schemaVersion: 1, seed: 5, characterTypes: [defaultType],
+    seed: 5, characterTypes: [defaultType],
     characters: [{ id: 'a', type: defaultType.id, position: [0, 0, 0] }, { id: 'b', type: defaultType.id, position: [8, 0, 0] }],
   }, { registry: createStandardRegistry({ rapier: await loadRapier() }), clips: createClipLibrary(createBuiltinClips(createReferenceHumanoid())), poseKernel: 'wasm' });
   let frame = 0;

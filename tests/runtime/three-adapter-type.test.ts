@@ -20,7 +20,7 @@ describe('the three.js adapter character type', () => {
   test('plays clips through the mixer, gestures over them and reaches with CCDIKSolver', () => {
     const registry = createStandardRegistry({ extra: [threeMixerType, threeCcdIkType] });
     const world = createWorld({
-      kind: 'adapt-scene', schemaVersion: 1, seed: 2, characterTypes: [type], characters: [{ id: 'a', type: type.id }],
+      seed: 2, characterTypes: [type], characters: [{ id: 'a', type: type.id }],
     }, { registry, clips: createClipLibrary(createBuiltinClips(createReferenceHumanoid())) });
     const c = world.characters[0];
     const body = new CapabilityRunner(c.coordinator, CapabilityBindingsSchema.parse(type.capabilities));

@@ -34,8 +34,20 @@ export const DIAGNOSTIC_CATALOGUE = {
   'posegraph/additive-ignored': { severity: 'warning', title: 'Only an input of a blend can be additive' },
   // scene document (src/core/scene)
   'scene/schema': { severity: 'error', title: 'The document does not match the scene schema' },
+  'scene/unknown-field': { severity: 'error', title: 'The document has a field its schema does not know (reported, never dropped)' },
+  'scene/version': { severity: 'error', title: 'The document\'s schemaVersion is not one this version reads (newer, or not a version)' },
+  'scene/unknown-reference': { severity: 'error', title: 'A scene entry names a character, tree or event the scene does not define' },
   'scene/duplicate-id': { severity: 'error', title: 'Two characters or character types share an id' },
   'scene/unknown-type': { severity: 'error', title: 'A character names a character type that does not exist' },
+  // share links and scene URLs (src/runtime/links)
+  'link/format': { severity: 'error', title: 'The link is not a scene link of a known format version' },
+  'link/encoding': { severity: 'error', title: 'The link text is not valid unpadded base64url' },
+  'link/inflate': { severity: 'error', title: 'The link data does not inflate (corrupt or truncated)' },
+  'link/too-large': { severity: 'error', title: 'The scene is larger than the link size limit' },
+  'link/json': { severity: 'error', title: 'The scene text is not valid JSON' },
+  'link/url': { severity: 'error', title: 'The scene URL is not an http(s) URL' },
+  'link/fetch': { severity: 'error', title: 'The scene URL could not be fetched' },
+  'link/remote-declined': { severity: 'warning', title: 'The user declined to fetch the remote assets the scene names' },
   // navigation (src/core/nav, src/nav-recast)
   'nav/empty-level': { severity: 'error', title: 'The level has no walkable geometry' },
   'nav/degenerate-level': { severity: 'error', title: 'The walkable geometry is degenerate (no area, bad indices, not finite)' },
@@ -179,4 +191,18 @@ export function diagnostic(code: DiagnosticCode, path: readonly (string | number
 /** True when any diagnostic is an error. */
 export function hasErrors(diagnostics: readonly Diagnostic[]): boolean {
   return diagnostics.some((d) => d.severity === 'error');
+}
+
+/**
+ * A diagnostic's path as a JSON path (RFC 9535 normalized form, dot names where they are
+ * plain identifiers): `$.characters[2].type`, `$['odd key']`, `$` for the empty path.
+ */
+export function jsonPath(path: readonly (string | number)[]): string {
+  let out = '$';
+  for (const p of path) {
+    if (typeof p === 'number') out += `[${p}]`;
+    else if (/^[A-Za-z_][A-Za-z0-9_]*$/.test(p)) out += `.${p}`;
+    else out += `['${p.replace(/\\/g, '\\\\').replace(/'/g, "\\'")}']`;
+  }
+  return out;
 }

@@ -1,16 +1,14 @@
 /**
- * The scene document (DESIGN.md section 9), minimal version 1: a seed, character types (a
- * skeleton and a pose graph) and characters placed in the world. Later versions extend it
- * (environment, trees, events, triggers, camera) through migrations; this schema is the one
- * source of its types. Unknown fields are errors, not silently dropped.
+ * The world section of the scene document (DESIGN.md section 9): a seed, character types (a
+ * skeleton and a pose graph), characters placed in the world and the environment: what a
+ * core world is built from. The scene document itself (src/runtime/scene: kind, schemaVersion,
+ * behavior, camera, migrations) is built from these schemas, so they are the one source of
+ * the world's types. Unknown fields are errors, not silently dropped.
  */
 import { CharacterNavSchema, NavEnvironmentSchema } from '../nav/index.ts';
 import { CapabilityBindingsSchema } from '../character/index.ts';
 import { PoseGraphSchema } from '../posegraph/index.ts';
 import { z } from '../zod.ts';
-
-/** Current schema version of the scene document. */
-export const SCENE_SCHEMA_VERSION = 1;
 
 const Id = z.string().min(1).max(128);
 const Vec3 = z.tuple([z.number().finite(), z.number().finite(), z.number().finite()]);
@@ -47,22 +45,23 @@ export const CharacterSchema = z.strictObject({
   nav: CharacterNavSchema.optional(),
 });
 
-/** The scene document. */
-export const SceneSchema = z.strictObject({
-  kind: z.literal('adapt-scene'),
-  schemaVersion: z.literal(SCENE_SCHEMA_VERSION),
+/** The fields of the world section (the scene document adds its own to them). */
+export const worldSceneFields = {
   /** The seed every random stream derives from (uint32). */
   seed: z.number().int().min(0).max(0xffffffff),
   characterTypes: z.array(CharacterTypeSchema).max(256),
   characters: z.array(CharacterSchema).max(10000),
   /** Walkable geometry, obstacles and navmesh settings (src/core/nav/nav-schema.ts). Optional. */
   environment: NavEnvironmentSchema.optional(),
-});
+};
 
-/** A scene document. */
-export type SceneDef = z.infer<typeof SceneSchema>;
-/** The scene as authored (defaults not yet filled in). */
-export type SceneInput = z.input<typeof SceneSchema>;
+/** The world section of a scene: what createWorld takes. */
+export const WorldSceneSchema = z.strictObject(worldSceneFields);
+
+/** A world scene, parsed. */
+export type WorldSceneDef = z.infer<typeof WorldSceneSchema>;
+/** A world scene as authored (defaults not yet filled in). */
+export type WorldSceneInput = z.input<typeof WorldSceneSchema>;
 /** A character type definition. */
 export type CharacterTypeDef = z.infer<typeof CharacterTypeSchema>;
 /** A placed character definition. */

@@ -1,5 +1,6 @@
 /**
- * Scene validation: the schema, then each character type's pose graph against the
+ * World scene validation: the schema (an unknown field is `scene/unknown-field` at its path,
+ * any other mismatch `scene/schema`), then each character type's pose graph against the
  * registry and its skeleton, then cross-references (character types that exist, unique ids).
  */
 import { diagnostic, hasErrors, type Diagnostic } from '../diagnostics/index.ts';
@@ -7,11 +8,12 @@ import type { PoseNodeRegistry } from '../coordinator/index.ts';
 import { validateCapabilities } from '../character/index.ts';
 import { validatePoseGraph } from '../posegraph/index.ts';
 import { createReferenceHumanoid, type SkeletonDef } from '../skeleton/index.ts';
-import { SceneSchema, type CharacterTypeDef, type SceneDef } from './scene-schema.ts';
+import type { z } from '../zod.ts';
+import { WorldSceneSchema, type CharacterTypeDef, type WorldSceneDef } from './scene-schema.ts';
 
 /** The result of validating a scene document. */
 export type SceneValidation =
-  | { readonly ok: true; readonly scene: SceneDef; readonly diagnostics: readonly Diagnostic[] }
+  | { readonly ok: true; readonly scene: WorldSceneDef; readonly diagnostics: readonly Diagnostic[] }
   | { readonly ok: false; readonly diagnostics: readonly Diagnostic[] };
 
 /**
@@ -22,15 +24,24 @@ export function skeletonForType(type: CharacterTypeDef, height?: number): Skelet
   return createReferenceHumanoid({ height: height ?? type.skeleton.height });
 }
 
-/** Validates any value as a scene document; never throws. */
-export function validateScene(input: unknown, registry: PoseNodeRegistry): SceneValidation {
-  const parsed = SceneSchema.safeParse(input);
-  if (!parsed.success) {
-    return {
-      ok: false,
-      diagnostics: parsed.error.issues.map((i) => diagnostic('scene/schema', i.path.map((p) => (typeof p === 'symbol' ? String(p) : p)), i.message)),
-    };
+/**
+ * The diagnostics of a failed scene parse: one `scene/unknown-field` per unknown key (its
+ * path ends with the key), one `scene/schema` per other issue.
+ */
+export function sceneSchemaDiagnostics(error: z.ZodError): Diagnostic[] {
+  const out: Diagnostic[] = [];
+  for (const i of error.issues) {
+    const path = i.path.map((p) => (typeof p === 'symbol' ? String(p) : p));
+    if (i.code === 'unrecognized_keys') for (const k of i.keys) out.push(diagnostic('scene/unknown-field', [...path, k], `unknown field "${k}"`));
+    else out.push(diagnostic('scene/schema', path, i.message));
   }
+  return out;
+}
+
+/** Validates any value as the world section of a scene; never throws. */
+export function validateWorldScene(input: unknown, registry: PoseNodeRegistry): SceneValidation {
+  const parsed = WorldSceneSchema.safeParse(input);
+  if (!parsed.success) return { ok: false, diagnostics: sceneSchemaDiagnostics(parsed.error) };
   const scene = parsed.data;
   const diagnostics: Diagnostic[] = [];
   const typeIds = new Set<string>();

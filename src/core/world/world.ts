@@ -9,7 +9,7 @@ import { coordinatorArenaBytes, createCoordinator, type Coordinator, type Coordi
 import { createSceneNavigation, type NavSnapshot, type SceneNavigation, type SceneNavigationOptions } from '../nav/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
 import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
-import { skeletonForType, validateScene, type SceneDef } from '../scene/index.ts';
+import { skeletonForType, validateWorldScene, type WorldSceneDef } from '../scene/index.ts';
 import { computeWorldTransforms, type SkeletonDef } from '../skeleton/index.ts';
 import { createPoseHasher } from './pose-hash.ts';
 import { rngForStream, type Rng } from './rng.ts';
@@ -119,15 +119,15 @@ function applyRootClaim(root: RootState, claim: RootClaim, dt: number): void {
 
 /**
  * Builds a world from a scene. The scene is validated first; an invalid scene is a
- * programmer error here (validate with validateScene and show its diagnostics before).
+ * programmer error here (validate with validateWorldScene and show its diagnostics before).
  */
 export function createWorld(sceneInput: unknown, env: WorldEnv): World {
-  const validation = validateScene(sceneInput, env.registry);
+  const validation = validateWorldScene(sceneInput, env.registry);
   if (!validation.ok) {
     const first = validation.diagnostics[0];
     throw new Error(`[world] invalid scene: ${first.code} at ${first.path.join('.')}: ${first.message}`);
   }
-  const scene: SceneDef = validation.scene;
+  const scene: WorldSceneDef = validation.scene;
   const rate = env.rate ?? 60;
   const dt = 1 / rate;
   // One skeleton and compiled plan per character type and standing height: each type at its

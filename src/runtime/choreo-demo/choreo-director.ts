@@ -11,7 +11,7 @@
 import { CapabilityBindingsSchema, CapabilityRunner } from '../../core/character/index.ts';
 import type { ClipLibrary } from '../../core/clip/index.ts';
 import type { PoseNodeRegistry } from '../../core/coordinator/index.ts';
-import type { SceneInput } from '../../core/scene/index.ts';
+import type { WorldSceneInput } from '../../core/scene/index.ts';
 import { createWorld, type World, type WorldCharacter } from '../../core/world/index.ts';
 
 /** Which choreographers the script exercises. */
@@ -62,9 +62,9 @@ const DT = 1 / 60;
 /** Builds the demo world and its director. Bind-time: allocates. */
 export function createChoreoDirector(options: ChoreoDirectorOptions): ChoreoDirector {
   const solo = options.solo ?? 'full';
-  const scene: SceneInput = {
-    kind: 'adapt-scene', schemaVersion: 1, seed: 7,
-    characterTypes: [options.characterType as SceneInput['characterTypes'][number]],
+  const scene: WorldSceneInput = {
+    seed: 7,
+    characterTypes: [options.characterType as WorldSceneInput['characterTypes'][number]],
     characters: [{ id: 'ada', type: options.characterType.id, position: [CIRCLE_RADIUS, 0, 0], heading: 0 }],
   };
   const world = createWorld(scene, { registry: options.registry, clips: options.clips, poseKernel: options.poseKernel });

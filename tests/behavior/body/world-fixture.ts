@@ -43,7 +43,7 @@ export interface TestWorld {
 export async function createTestWorld(places: Readonly<Record<string, readonly [number, number, number]>>, seed = 5, withoutNav: readonly string[] = []): Promise<TestWorld> {
   rapier ??= await loadRapier();
   const scene = {
-    kind: 'adapt-scene', schemaVersion: 1, seed,
+    seed,
     environment: { navigator: 'simple', ground: { min: [-10, -10], max: [10, 10] } },
     characterTypes: [defaultType],
     characters: Object.entries(places).map(([id, position]) => ({ id, type: defaultType.id, position: [...position], heading: 0, ...(withoutNav.includes(id) ? {} : { nav: { goals: [] } }) })),

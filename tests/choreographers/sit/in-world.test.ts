@@ -27,7 +27,7 @@ function makeWorld() {
   const skeleton = createReferenceHumanoid();
   const types = ['sit', 'jump', 'gesture', 'face'];
   const scene = {
-    kind: 'adapt-scene', schemaVersion: 1, seed: 5,
+    seed: 5,
     characterTypes: types.map((t) => ({ id: t, skeleton: { builtin: 'referenceHumanoid' }, posegraph: oneNode(t) })),
     characters: types.map((t, i) => ({ id: t, type: t, position: [3 * i, 0, 0] })),
   };

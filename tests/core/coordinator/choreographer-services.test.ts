@@ -91,7 +91,7 @@ describe('choreographer services', () => {
 
   test('the world applies a root claim with its implied velocity, and only while it is made', () => {
     const scene = {
-      kind: 'adapt-scene', schemaVersion: 1, seed: 1,
+      seed: 1,
       characterTypes: [{ id: 't', skeleton: { builtin: 'referenceHumanoid' }, posegraph: graph }],
       characters: [{ id: 'a', type: 't', position: [1, 0, 2] }],
     };
@@ -135,7 +135,7 @@ describe('a root claim on a character that navigation walks', () => {
   };
   const reg = createPoseNodeRegistry(createChoreographerRegistry([holdType]), [], []);
   const scene = () => ({
-    kind: 'adapt-scene', schemaVersion: 1, seed: 1,
+    seed: 1,
     characterTypes: [{ id: 't', skeleton: { builtin: 'referenceHumanoid' }, posegraph: {
       kind: 'posegraph', schemaVersion: 1, params: {},
       nodes: [{ id: 'h', type: 'choreographer', choreographer: 'holder' }, { id: 'out', type: 'output' }], edges: [{ from: 'h', to: 'out' }],

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { createDemoClips, createDemoScene, createStandardRegistry } from '../../../src/choreographers/index.ts';
-import { SceneSchema, validateScene } from '../../../src/core/scene/index.ts';
+import { WorldSceneSchema, validateWorldScene } from '../../../src/core/scene/index.ts';
 import { createWorld } from '../../../src/core/world/index.ts';
 
 const env = () => ({ registry: createStandardRegistry(), clips: createDemoClips(), poseKernel: 'js' as const });
@@ -27,13 +27,13 @@ describe('navigation in the scene document and the world', () => {
   });
 
   test('the environment and nav blocks are optional, defaulted, and checked', () => {
-    const parsed = SceneSchema.parse(navScene());
+    const parsed = WorldSceneSchema.parse(navScene());
     expect(parsed.environment?.build.cellSize).toBe(0.1);
     expect(parsed.characters[0].nav?.radius).toBe(0.4);
     expect(parsed.characters[0].nav?.maxSpeed).toBe(1.3);
     expect(parsed.characters[2].nav).toBeUndefined();
     const bad = { ...navScene(), environment: { meshes: [{ src: 'a.obj', obj: 'v 0 0 0' }] } };
-    const v = validateScene(bad, createStandardRegistry());
+    const v = validateWorldScene(bad, createStandardRegistry());
     expect(v.ok).toBe(false);
     if (!v.ok) expect(v.diagnostics[0].code).toBe('scene/schema');
   });

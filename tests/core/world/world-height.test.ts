@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { createDemoClips, createDemoScene, createStandardRegistry } from '../../../src/choreographers/index.ts';
-import { validateScene } from '../../../src/core/scene/index.ts';
+import { validateWorldScene } from '../../../src/core/scene/index.ts';
 import { computeWorldTransforms, type SkeletonDef } from '../../../src/core/skeleton/index.ts';
 import { createWorld, type World } from '../../../src/core/world/index.ts';
 
@@ -57,7 +57,7 @@ describe('a character\'s own height', () => {
 
   test('heights outside 0.3..3 m are schema errors', () => {
     for (const height of [0.2, 3.5, Number.NaN]) {
-      const v = validateScene(sceneWith(height), createStandardRegistry());
+      const v = validateWorldScene(sceneWith(height), createStandardRegistry());
       expect(v.ok).toBe(false);
       if (!v.ok) expect(v.diagnostics[0].path).toEqual(['characters', 1, 'height']);
     }
