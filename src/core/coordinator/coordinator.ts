@@ -96,7 +96,12 @@ export interface Coordinator {
   clearDiagnostics(): void;
   /** Publishes a broadcast from outside (delivered next frame to every choreographer). */
   broadcast(message: Message): void;
-  /** Listens to every broadcast as it is delivered; returns the unsubscribe function. */
+  /**
+   * Listens to every broadcast delivered to the choreographers; a listener hears a frame's
+   * broadcasts when that frame's update has finished (never in the middle of it), so what it
+   * does to the coordinator takes effect on the next frame, as it would from another thread
+   * (a coordinator in a pose worker, its listener in the simulation). Returns the unsubscribe.
+   */
   subscribe(listener: (message: Message) => void): () => void;
   /** A choreographer's provenance share of every joint at the output (a live view). */
   shareOf(choreographerId: string): Float32Array | undefined;
@@ -267,8 +272,14 @@ class PoseCoordinator implements Coordinator {
     for (let i = 0; i < nDelivering; i++) {
       const m = bus.delivering(i);
       for (let c = 0; c < chors.length; c++) chors[c].onBroadcast?.(m);
-      bus.notify(m);
     }
+  }
+
+  /** Hands this frame's delivered broadcasts to the outside listeners (after the frame). */
+  private notifyListeners(): void {
+    const bus = this.bus;
+    const n = bus.nDelivering();
+    for (let i = 0; i < n; i++) bus.notify(bus.delivering(i));
   }
 
   update(step: StepClock, root: RootState, rng: RandomSource): Pose {
@@ -333,6 +344,7 @@ class PoseCoordinator implements Coordinator {
           break;
       }
     }
+    this.notifyListeners();
     return this.finalPose;
   }
 
