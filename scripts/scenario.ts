@@ -14,7 +14,9 @@
  * (the table also shows failures, the largest overlap and the longest path wait). Exit
  * status 0 when every agent arrived, 3 when some did not.
  *
- * --workers K asks for K pose workers; the main thread (K = 0) is what runs today.
+ * --workers K runs the coordinators in K pose workers (worker_threads; src/runtime/workers),
+ * navigation and behavior on the main thread; 0 (the default) runs everything in one thread.
+ * Both give the same hash.
  * Mesh files the environment names are read relative to the scene file (OBJ; glTF needs
  * the asset pipeline). A scene that fails validation exits 1 with its diagnostics.
  */
@@ -23,7 +25,9 @@ import { dirname, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { jsonPath } from '../src/core/diagnostics/index.ts';
 import { readObj, runNavScenario, type NavMeshResolver } from '../src/core/nav/index.ts';
-import { createSceneSimulation, loadStandardEnv, validateSceneDocument } from '../src/runtime/scene/index.ts';
+import { createSceneSimulation, loadStandardEnv, validateSceneDocument, worldSceneOf } from '../src/runtime/scene/index.ts';
+import { createSplitWorld } from '../src/runtime/workers/index.ts';
+import { spawnNodePoseWorker } from '../src/runtime/workers/spawn-node.ts';
 
 const USAGE = 'usage: npm run scenario -- <scene.json> [--frames N] [--hash] [--workers K] [--duration S] [--json]';
 function usage(message: string): never {
@@ -49,7 +53,6 @@ const count = (name: string, text: string | undefined, fallback: number): number
   return n;
 };
 const workers = count('workers', values.workers, 0);
-if (workers > 0) usage(`--workers ${workers}: pose workers are not built yet; this runs on the main thread (--workers 0)`);
 const duration = values.duration === undefined ? 600 : Number(values.duration);
 if (!(duration > 0)) usage('--duration needs a positive number of seconds');
 
@@ -75,7 +78,9 @@ const resolveMesh: NavMeshResolver = (src, format) => {
     return { error: (e as Error).message };
   }
 };
-const sim = createSceneSimulation(v.scene, v.library, { ...env.simulation, navigation: { ...env.simulation.navigation, resolveMesh } });
+const simEnv = { ...env.simulation, navigation: { ...env.simulation.navigation, resolveMesh } };
+const split = workers > 0 ? await createSplitWorld(worldSceneOf(v.scene), simEnv, { workers, spawn: spawnNodePoseWorker }) : undefined;
+const sim = createSceneSimulation(v.scene, v.library, simEnv, split);
 const nav = sim.world.navigation;
 for (const d of nav?.diagnostics ?? []) console.error(`${d.severity} ${d.code} at ${jsonPath(d.path)}: ${d.message}`);
 
@@ -87,7 +92,8 @@ if (values.hash || values.frames !== undefined) {
   for (const d of sim.diagnostics()) console.error(`${d.severity} ${d.code} at ${jsonPath(d.path)}: ${d.message}`);
   const hash = sim.poseHash();
   sim.dispose();
-  console.log(`scenario ${file}: ${frames} frames, ${v.scene.characters.length} characters, ${(ms / Math.max(frames, 1)).toFixed(3)} ms per frame, main thread`);
+  const mode = split ? `${split.workers} pose worker${split.workers === 1 ? '' : 's'}` : 'one thread';
+  console.log(`scenario ${file}: ${frames} frames, ${v.scene.characters.length} characters, ${(ms / Math.max(frames, 1)).toFixed(3)} ms per frame, ${mode}`);
   if (values.hash) console.log(hash.toString(16).padStart(8, '0'));
 } else {
   if (!nav?.layer) {

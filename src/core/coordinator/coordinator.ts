@@ -112,6 +112,28 @@ export interface Coordinator {
   restore(snapshot: CoordinatorSnapshot): void;
 }
 
+/**
+ * Checks a message against the schemas its choreographer's type declares: the message with
+ * its data parsed (defaults filled), or why it is refused (`choreographer/unknown-message`,
+ * `choreographer/bad-message`). A type without schemas takes every message as it is. Shared
+ * by the coordinator and its mirror in another thread, so both refuse the same messages.
+ */
+export function checkMessage(type: AnyChoreographerType, id: string, message: Message): { readonly message: Message } | { readonly diagnostic: Diagnostic } {
+  const schemas = type.messages;
+  if (schemas === undefined) return { message };
+  const path = ['nodes', id, 'messages', String(message.type)];
+  const schema = Object.hasOwn(schemas, message.type) ? schemas[message.type] : undefined;
+  if (schema === undefined) {
+    return { diagnostic: diagnostic('choreographer/unknown-message', path, `"${id}" (${type.type}) does not accept "${message.type}"; it accepts ${Object.keys(schemas).join(', ')}.`) };
+  }
+  const parsed = schema.safeParse(message.data ?? {});
+  if (!parsed.success) {
+    const issue = parsed.error.issues[0];
+    return { diagnostic: diagnostic('choreographer/bad-message', [...path, ...(issue?.path ?? []).map(String)], `"${message.type}" to "${id}" was refused: ${issue?.message ?? 'invalid data'}.`) };
+  }
+  return { message: { type: message.type, data: parsed.data } };
+}
+
 /** Instantiates a coordinator over a compiled graph. Bind-time: allocates. */
 export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptions): Coordinator {
   return new PoseCoordinator(plan, options);
@@ -388,23 +410,12 @@ class PoseCoordinator implements Coordinator {
   send(id: string, message: Message): boolean {
     const c = this.chorIndex.get(id);
     if (c === undefined) return false;
-    const schemas = this.chorTypes[c].messages;
-    if (schemas !== undefined) {
-      const path = ['nodes', id, 'messages', String(message.type)];
-      const schema = Object.hasOwn(schemas, message.type) ? schemas[message.type] : undefined;
-      if (schema === undefined) {
-        this.report(diagnostic('choreographer/unknown-message', path, `"${id}" (${this.chorTypes[c].type}) does not accept "${message.type}"; it accepts ${Object.keys(schemas).join(', ')}.`));
-        return false;
-      }
-      const parsed = schema.safeParse(message.data ?? {});
-      if (!parsed.success) {
-        const issue = parsed.error.issues[0];
-        this.report(diagnostic('choreographer/bad-message', [...path, ...(issue?.path ?? []).map(String)], `"${message.type}" to "${id}" was refused: ${issue?.message ?? 'invalid data'}.`));
-        return false;
-      }
-      message = { type: message.type, data: parsed.data };
+    const checked = checkMessage(this.chorTypes[c], id, message);
+    if ('diagnostic' in checked) {
+      this.report(checked.diagnostic);
+      return false;
     }
-    this.bus.queue(c, message);
+    this.bus.queue(c, checked.message);
     return true;
   }
 

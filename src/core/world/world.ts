@@ -11,7 +11,7 @@ import { compilePoseGraph } from '../posegraph/index.ts';
 import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
 import { skeletonForType, validateWorldScene, type WorldSceneDef } from '../scene/index.ts';
 import { computeWorldTransforms, type SkeletonDef } from '../skeleton/index.ts';
-import { createPoseHasher } from './pose-hash.ts';
+import { createPoseHasher, type PoseHasher } from './pose-hash.ts';
 import { rngForStream, type Rng } from './rng.ts';
 
 /** What a world needs besides its scene: the node registry and the clip library. */
@@ -95,6 +95,24 @@ export interface World {
   readonly poseKernel: 'wasm' | 'js';
   /** Frees the pose arena and navigation (its native memory); the world must not be stepped afterwards. */
   dispose(): void;
+}
+
+/**
+ * The pose hash of DESIGN.md section 8 over characters in id order: each one's id, final
+ * local pose (t and r as float32 bits) and root position and heading (rounded to float32).
+ * Any world built from the same characters, in one thread or several, hashes with this.
+ */
+export function hashWorldCharacters(hasher: PoseHasher, characters: readonly Pick<WorldCharacter, 'id' | 'pose' | 'root'>[]): number {
+  hasher.reset();
+  for (let i = 0; i < characters.length; i++) {
+    const c = characters[i];
+    hasher.addString(c.id);
+    hasher.addFloat32Array(c.pose.t);
+    hasher.addFloat32Array(c.pose.r);
+    for (let k = 0; k < 3; k++) hasher.addFloat(c.root.position[k]);
+    hasher.addFloat(c.root.heading);
+  }
+  return hasher.value();
 }
 
 function unknownType(typeId: string): never {
@@ -221,18 +239,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
       }
       refreshWorldTransforms();
     },
-    poseHash() {
-      hasher.reset();
-      for (let i = 0; i < characters.length; i++) {
-        const c = characters[i];
-        hasher.addString(c.id);
-        hasher.addFloat32Array(c.pose.t);
-        hasher.addFloat32Array(c.pose.r);
-        for (let k = 0; k < 3; k++) hasher.addFloat(c.root.position[k]);
-        hasher.addFloat(c.root.heading);
-      }
-      return hasher.value();
-    },
+    poseHash: () => hashWorldCharacters(hasher, characters),
     snapshot() {
       return {
         frame,

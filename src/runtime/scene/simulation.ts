@@ -56,11 +56,12 @@ export interface SceneSimulation {
 
 /**
  * Builds a simulation of a validated document (validateSceneDocument gives `scene` and
- * `library`). Throws for an unknown event id in startEvent (a programmer error: the page
- * lists the document's events). Bind-time: allocates.
+ * `library`) over a one-thread world, or over `world` when given (a split world of the
+ * document's world section: runtime/workers). Throws for an unknown event id in startEvent
+ * (a programmer error: the page lists the document's events). Bind-time: allocates.
  */
-export function createSceneSimulation(doc: SceneDocument, library: TreeLibrary, env: SimulationEnv): SceneSimulation {
-  const world = createWorld(worldSceneOf(doc), env);
+export function createSceneSimulation(doc: SceneDocument, library: TreeLibrary, env: SimulationEnv, prebuilt?: World): SceneSimulation {
+  const world = prebuilt ?? createWorld(worldSceneOf(doc), env);
   const types = new Map(doc.characterTypes.map((t) => [t.id, t] as const));
   const chars = new Map<string, SimulationCharacter>();
   for (const c of doc.characters) {

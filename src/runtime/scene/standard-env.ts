@@ -7,7 +7,8 @@
 import { BUILTIN_GESTURE_NAMES, createBuiltinClips } from '../../assets/clips/index.ts';
 import { createNodeRegistry } from '../../behavior/tree/index.ts';
 import { createDemoIdleClip, createDemoWaveClip, createStandardRegistry, loadRapier } from '../../choreographers/index.ts';
-import { createClipLibrary } from '../../core/clip/index.ts';
+import { createClipLibrary, type ClipLibrary } from '../../core/clip/index.ts';
+import type { PoseNodeRegistry } from '../../core/coordinator/index.ts';
 import { createReferenceHumanoid } from '../../core/skeleton/index.ts';
 import { initRecast, recastNavigatorFactory } from '../../nav-recast/index.ts';
 import type { SimulationEnv } from './simulation.ts';
@@ -19,12 +20,19 @@ export interface StandardEnv {
   readonly simulation: SimulationEnv;
 }
 
+/** What coordinators need: the standard registry (Rapier loaded) and the clips. */
+export async function loadPoseEnv(): Promise<{ readonly registry: PoseNodeRegistry; readonly clips: ClipLibrary }> {
+  const rapier = await loadRapier();
+  return {
+    registry: createStandardRegistry({ rapier }),
+    clips: createClipLibrary([...createBuiltinClips(createReferenceHumanoid()), createDemoIdleClip(), createDemoWaveClip()]),
+  };
+}
+
 /** Loads the standard environment (WebAssembly modules included). */
 export async function loadStandardEnv(options: { readonly poseKernel?: 'wasm' | 'js' } = {}): Promise<StandardEnv> {
-  const [rapier] = await Promise.all([loadRapier(), initRecast()]);
-  const registry = createStandardRegistry({ rapier });
+  const [{ registry, clips }] = await Promise.all([loadPoseEnv(), initRecast()]);
   const nodes = createNodeRegistry();
-  const clips = createClipLibrary([...createBuiltinClips(createReferenceHumanoid()), createDemoIdleClip(), createDemoWaveClip()]);
   const gestures = new Set<string>(BUILTIN_GESTURE_NAMES);
   return {
     validation: { registry, nodes, hasClip: (_actor, clip) => gestures.has(clip) },

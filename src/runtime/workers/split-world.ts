@@ -1,0 +1,256 @@
+/**
+ * A world whose coordinators run in a pool of pose workers (DESIGN.md section 8): navigation
+ * (and, above it, behavior) runs here; each frame the roots go to shared memory, every
+ * worker steps its characters' coordinators at once, and this thread blocks on Atomics until
+ * all are done, then takes in roots, claims, parameters, statuses and broadcasts. It is a
+ * core `World` (bodies, props and the scheduler run on it unchanged) and gives the same
+ * poses, bit for bit, as the one-thread world: the same order of operations, the same
+ * next-frame rule for everything that crosses threads, the same per-character RNG streams.
+ * Characters are split into contiguous blocks of the id order, one block per worker.
+ *
+ * It must run where Atomics.wait may block: a worker in a browser, any thread in Node.
+ */
+import { createSceneNavigation } from '../../core/nav/index.ts';
+import { compilePoseGraph } from '../../core/posegraph/index.ts';
+import { skeletonForType, validateWorldScene, type WorldSceneDef } from '../../core/scene/index.ts';
+import { createPoseHasher, hashWorldCharacters, rngForStream, type World, type WorldCharacter, type WorldEnv, type WorldSnapshot } from '../../core/world/index.ts';
+import type { Diagnostic } from '../../core/diagnostics/index.ts';
+import type { StepClock } from '../../core/coordinator/index.ts';
+import { ByteChannel } from './channel.ts';
+import { CoordinatorMirror } from './coordinator-mirror.ts';
+import {
+  CHANNEL_BYTES, CONTROL_WORDS, DONE, FAILED, GO, OP, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, SNAPSHOT_BYTES_PER_CHARACTER,
+  type FrameChanges, type PoseCommand, type PoseWorkerHello, type PoseWorkerInit,
+} from './protocol.ts';
+import { characterState, layoutStates, type CharacterShape, type CharacterState } from './shared-state.ts';
+
+/** A started pose worker, as the pool sees it. */
+export interface PoseWorkerHandle {
+  post(message: PoseWorkerInit): void;
+  onMessage(listener: (data: unknown) => void): void;
+  /** Called when the worker errs or exits. */
+  onExit(listener: (why: string) => void): void;
+  terminate(): void;
+}
+
+/** Starts one pose worker (Node: spawn-node.ts; browser: spawn-browser.ts). */
+export type SpawnPoseWorker = () => PoseWorkerHandle;
+
+/** Pool options. */
+export interface SplitWorldOptions {
+  readonly workers: number;
+  readonly spawn: SpawnPoseWorker;
+  /** How long a frame may take before the pool gives up on a worker (default 20 s). */
+  readonly timeoutMs?: number;
+}
+
+/** The world with its pool. */
+export interface SplitWorld extends World {
+  readonly workers: number;
+  /** Which characters each worker runs (indices into `characters`). */
+  readonly assignment: readonly (readonly number[])[];
+}
+
+interface Pool {
+  readonly handle: PoseWorkerHandle;
+  readonly command: ByteChannel;
+  readonly reply: ByteChannel;
+  readonly ops: PoseCommand[];
+  /** Global indices of its characters. */
+  readonly chars: readonly number[];
+  exited: string | null;
+}
+
+/** Builds a split world; resolves once every worker is ready. */
+export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, options: SplitWorldOptions): Promise<SplitWorld> {
+  const v = validateWorldScene(sceneInput, env.registry);
+  if (!v.ok) throw new Error(`[workers] invalid scene: ${v.diagnostics[0].code} at ${v.diagnostics[0].path.join('.')}: ${v.diagnostics[0].message}`);
+  const scene: WorldSceneDef = v.scene;
+  const rate = env.rate ?? 60, dt = 1 / rate;
+  const k = Math.max(1, Math.min(options.workers, scene.characters.length || 1));
+  const timeout = options.timeoutMs ?? 20_000;
+  const sorted = [...scene.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
+  const types = new Map(scene.characterTypes.map((t) => [t.id, t] as const));
+  const bound = sorted.map((c) => {
+    const type = types.get(c.type);
+    if (type === undefined) throw new Error(`[workers] unknown character type "${c.type}"`);
+    const skeleton = skeletonForType(type, c.height);
+    return { skeleton, plan: compilePoseGraph(type.posegraph, env.registry, skeleton), morphs: env.morphTargets?.[c.type] ?? [] };
+  });
+  const shapes: CharacterShape[] = bound.map((b) => ({ joints: b.skeleton.parents.length, params: b.plan.params.names.length, morphs: b.morphs.length }));
+  const layout = layoutStates(shapes);
+  const stateBuffer = new SharedArrayBuffer(layout.bytes);
+  const control = new SharedArrayBuffer(4 * CONTROL_WORDS * k);
+  const ctrl = new Int32Array(control);
+  const assignment = Array.from({ length: k }, (_, w) => {
+    const from = Math.floor((w * sorted.length) / k), to = Math.floor(((w + 1) * sorted.length) / k);
+    return Array.from({ length: to - from }, (_, i) => from + i);
+  });
+  const states: CharacterState[] = shapes.map((s, i) => characterState(stateBuffer, layout.offsets[i], s));
+
+  const pools: Pool[] = [];
+  const ready: Promise<FrameChanges>[] = [];
+  for (let w = 0; w < k; w++) {
+    const chars = assignment[w];
+    const replyBytes = CHANNEL_BYTES + SNAPSHOT_BYTES_PER_CHARACTER * chars.length;
+    const channels = new SharedArrayBuffer(CHANNEL_BYTES + replyBytes);
+    const handle = options.spawn();
+    const pool: Pool = {
+      handle, ops: [], chars, exited: null,
+      command: new ByteChannel(channels, 0, CHANNEL_BYTES), reply: new ByteChannel(channels, CHANNEL_BYTES, replyBytes),
+    };
+    pools.push(pool);
+    ready.push(new Promise<FrameChanges>((resolve, reject) => {
+      handle.onMessage((data) => {
+        const hello = data as PoseWorkerHello;
+        if (hello.kind === 'ready') resolve(hello.changes);
+        else reject(new Error(`[workers] pose worker ${w} failed to start: ${hello.message}`));
+      });
+      handle.onExit((why) => { pool.exited = why; reject(new Error(`[workers] pose worker ${w} stopped: ${why}`)); });
+    }));
+    handle.post({
+      kind: 'init',
+      scene: { seed: scene.seed, characterTypes: scene.characterTypes, characters: chars.map((i) => { const { nav: _n, ...c } = sorted[i]; return c; }) },
+      ...(env.poseKernel !== undefined ? { poseKernel: env.poseKernel } : {}),
+      control, controlBase: w * CONTROL_WORDS, state: stateBuffer, offsets: chars.map((i) => layout.offsets[i]), shapes: chars.map((i) => shapes[i]),
+      command: { buffer: channels, offset: 0, bytes: CHANNEL_BYTES }, reply: { buffer: channels, offset: CHANNEL_BYTES, bytes: replyBytes },
+    });
+  }
+  let hellos: FrameChanges[];
+  try {
+    hellos = await Promise.all(ready);
+  } catch (e) {
+    for (const p of pools) p.handle.terminate();
+    throw e;
+  }
+
+  const owner = new Int32Array(sorted.length), local = new Int32Array(sorted.length);
+  assignment.forEach((chars, w) => chars.forEach((i, j) => { owner[i] = w; local[i] = j; }));
+  const mirrors = sorted.map((c, i) => new CoordinatorMirror(bound[i].plan, bound[i].skeleton, env.registry, bound[i].morphs, states[i], pools[owner[i]].ops, local[i]));
+  const characters: WorldCharacter[] = sorted.map((c, i) => ({
+    id: c.id, typeId: c.type, skeleton: bound[i].skeleton, coordinator: mirrors[i],
+    root: { position: Float64Array.from(c.position), velocity: new Float64Array(3), heading: c.heading, angularVelocity: 0 },
+    rng: rngForStream(scene.seed, c.id), pose: mirrors[i].finalPose, worldT: states[i].worldT, worldR: states[i].worldR,
+  }));
+  const byId = new Map(characters.map((c) => [c.id, c] as const));
+  const navigation = scene.environment
+    ? createSceneNavigation(scene.environment, characters.map((c, i) => ({ id: c.id, nav: sorted[i].nav, root: c.root })), { ...env.navigation, rate })
+    : undefined;
+  const claimed = new Uint8Array(characters.length);
+  const hasher = createPoseHasher();
+  const clock: StepClock = { dt, time: 0, frame: 0 };
+  let frame = 0;
+
+  const apply = (w: number, changes: FrameChanges | undefined): void => {
+    if (changes === undefined) return;
+    const chars = pools[w].chars;
+    for (const [c, j, s] of changes.status ?? []) mirrors[chars[c]].setStatus(j, s);
+    for (const [c, j, b] of changes.bypass ?? []) mirrors[chars[c]].setBypassed(j, b);
+    for (const [c, d] of changes.diagnostics ?? []) mirrors[chars[c]].addDiagnostic(d as Diagnostic);
+    for (const [c, m] of changes.heard ?? []) mirrors[chars[c]].hear(m);
+  };
+  hellos.forEach((h, w) => apply(w, h));
+  for (const m of mirrors) m.absorb();
+
+  /** Starts `op` on every worker, then blocks until all are done; returns their replies. */
+  const run = (op: number, command: (w: number) => unknown): unknown[] => {
+    for (let w = 0; w < k; w++) {
+      const p = pools[w];
+      if (p.exited !== null) throw new Error(`[workers] pose worker ${w} stopped: ${p.exited}`);
+      p.command.write(command(w));
+      Atomics.store(ctrl, w * CONTROL_WORDS + OP, op);
+      Atomics.add(ctrl, w * CONTROL_WORDS + GO, 1);
+      Atomics.notify(ctrl, w * CONTROL_WORDS + GO);
+    }
+    const replies: unknown[] = [];
+    for (let w = 0; w < k; w++) {
+      const b = w * CONTROL_WORDS, want = Atomics.load(ctrl, b + GO);
+      const deadline = Date.now() + timeout;
+      for (let done = Atomics.load(ctrl, b + DONE); done !== want; done = Atomics.load(ctrl, b + DONE)) {
+        const left = deadline - Date.now();
+        if (left <= 0) throw new Error(`[workers] pose worker ${w} did not finish frame ${frame} within ${timeout} ms`);
+        Atomics.wait(ctrl, b + DONE, done, left);
+      }
+      const reply = pools[w].reply.read();
+      if (Atomics.load(ctrl, b + FAILED) === 1) throw new Error(`[workers] pose worker ${w} failed: ${(reply as { error: string }).error}`);
+      replies.push(reply);
+    }
+    return replies;
+  };
+
+  const world: SplitWorld = {
+    workers: k, assignment,
+    get frame() { return frame; },
+    get time() { return frame / rate; },
+    rate, characters, navigation,
+    poseKernel: env.poseKernel ?? 'wasm',
+    character: (id) => byId.get(id),
+    step(nFrames = 1) {
+      for (let f = 0; f < nFrames; f++) {
+        clock.time = frame / rate;
+        clock.frame = frame;
+        navigation?.step(clock);
+        for (let i = 0; i < characters.length; i++) {
+          const root = characters[i].root, s = states[i].root;
+          for (let q = 0; q < 3; q++) { s[q] = root.position[q]; s[3 + q] = root.velocity[q]; }
+          s[6] = root.heading;
+          s[7] = root.angularVelocity;
+        }
+        const replies = run(OP_FRAME, (w) => {
+          const ops = pools[w].ops.splice(0);
+          return { frame, ops };
+        });
+        for (let i = 0; i < characters.length; i++) {
+          const root = characters[i].root, s = states[i].root;
+          for (let q = 0; q < 3; q++) { root.position[q] = s[q]; root.velocity[q] = s[3 + q]; }
+          root.heading = s[6];
+          root.angularVelocity = s[7];
+          mirrors[i].absorb();
+          if (mirrors[i].rootClaim.active) {
+            navigation?.holdAgent(characters[i].id, root.position);
+            claimed[i] = 1;
+          } else if (claimed[i] === 1) {
+            navigation?.holdAgent(characters[i].id, null);
+            claimed[i] = 0;
+          }
+        }
+        replies.forEach((r, w) => apply(w, r as FrameChanges | undefined));
+        frame++;
+      }
+    },
+    poseHash: () => hashWorldCharacters(hasher, characters),
+    snapshot() {
+      const parts = run(OP_SNAPSHOT, () => undefined) as WorldSnapshot[];
+      const chars: WorldSnapshot['characters'][number][] = new Array(characters.length);
+      parts.forEach((p, w) => p.characters.forEach((cs, j) => { chars[pools[w].chars[j]] = cs; }));
+      return { frame, characters: chars, ...(navigation ? { navigation: navigation.snapshot() } : {}) };
+    },
+    restore(s) {
+      if (navigation && s.navigation) navigation.restore(s.navigation);
+      frame = s.frame;
+      for (const p of pools) p.ops.length = 0;
+      const replies = run(OP_RESTORE, (w) => ({ frame: s.frame, characters: pools[w].chars.map((i) => s.characters[i]) }));
+      s.characters.forEach((cs, i) => {
+        const root = characters[i].root;
+        root.position.set(cs.position);
+        root.velocity.set(cs.velocity);
+        root.heading = cs.heading;
+        root.angularVelocity = cs.angularVelocity;
+        claimed[i] = cs.rootClaimed ? 1 : 0;
+        mirrors[i].absorb();
+      });
+      replies.forEach((r, w) => apply(w, r as FrameChanges));
+    },
+    dispose() {
+      for (let w = 0; w < k; w++) {
+        if (pools[w].exited !== null) continue;
+        Atomics.store(ctrl, w * CONTROL_WORDS + OP, OP_STOP);
+        Atomics.add(ctrl, w * CONTROL_WORDS + GO, 1);
+        Atomics.notify(ctrl, w * CONTROL_WORDS + GO);
+      }
+      for (const p of pools) { p.exited ??= 'disposed'; p.handle.terminate(); }
+      navigation?.dispose();
+    },
+  };
+  return world;
+}
