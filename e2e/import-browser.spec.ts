@@ -52,7 +52,7 @@ test.describe('import in the browser', () => {
 
       const errors = await openDemo(page);
       const base64 = Buffer.from(bytes).toString('base64');
-      const browser = await page.evaluate(([b64, name]) => window.__adapt!.importBytes(b64, name), [base64, fileName] as const);
+      const browser = await page.evaluate(([b64, name]) => window.__adapt!.importBytes!(b64, name) as Promise<ImportSummary>, [base64, fileName] as const);
 
       expect(browser.ok).toBe(true);
       expect(browser.joints).toBe(node.joints);

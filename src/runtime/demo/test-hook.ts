@@ -2,6 +2,8 @@
  * The page's test hook (DESIGN.md section 9): with `?test` in the URL the page runs no
  * animation loop and exposes `window.__adapt`, so browser tests render fixed simulated times.
  */
+import { nextPaint, type AdaptTestHook } from '../test-hook.ts';
+
 /** What {@link AdaptTestHook.importBytes} reports of one import (the fields a Node import is compared on). */
 export interface ImportSummary {
   readonly ok: boolean;
@@ -36,31 +38,6 @@ export async function importBytes(base64: string, fileName: string): Promise<Imp
   };
 }
 
-/** `window.__adapt`: drives the page one fixed step at a time. */
-export interface AdaptTestHook {
-  /** Resolves once the world is attached and its first frame is drawn. */
-  readonly ready: Promise<void>;
-  /** Steps `n` fixed frames, renders once, and resolves after that frame is on screen. */
-  step(n: number): Promise<void>;
-  /** The world's pose hash (uint32; DESIGN.md section 8). */
-  hash(): number;
-  /** Simulated time in seconds. */
-  time(): number;
-  /** Frames stepped so far. */
-  frame(): number;
-  /** Sets a pose graph parameter the way the panel's slider does (the slider moves too). */
-  setParam(name: string, value: number): void;
-  /** Imports a file's bytes (base64) in the page; see {@link importBytes}. */
-  importBytes(base64: string, fileName: string): Promise<ImportSummary>;
-}
-
-declare global {
-  interface Window {
-    /** Present only when the page was opened with `?test`. */
-    __adapt?: AdaptTestHook;
-  }
-}
-
 /** What the hook drives; the demo page supplies it. */
 export interface TestHookTarget {
   step(n: number): void;
@@ -71,22 +48,12 @@ export interface TestHookTarget {
   setParam(name: string, value: number): void;
 }
 
-/** True when the page URL asks for the test hook (`?test`). */
-export function isTestMode(search: string): boolean {
-  return new URLSearchParams(search).has('test');
-}
-
-/** Resolves after the browser has presented the next frame (two animation frames). */
-export function nextPaint(): Promise<void> {
-  return new Promise((resolve) => {
-    requestAnimationFrame(() => requestAnimationFrame(() => resolve()));
-  });
-}
-
 /**
  * Installs `window.__adapt` over `target`. `ready` is the page's own readiness promise.
  * Returns a function that removes the hook.
  */
+export { isTestMode } from '../test-hook.ts';
+
 export function installTestHook(target: TestHookTarget, ready: Promise<void>): () => void {
   const hook: AdaptTestHook = {
     ready,
@@ -97,6 +64,7 @@ export function installTestHook(target: TestHookTarget, ready: Promise<void>): (
       target.draw();
       await nextPaint();
     },
+    async settled(): Promise<void> { await ready; target.draw(); await nextPaint(); },
     hash: () => target.hash(),
     time: () => target.time(),
     frame: () => target.frame(),

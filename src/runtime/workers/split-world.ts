@@ -49,6 +49,11 @@ export interface SplitWorld extends World {
   readonly workers: number;
   /** Which characters each worker runs (indices into `characters`). */
   readonly assignment: readonly (readonly number[])[];
+  /**
+   * Milliseconds the last frame spent: [0] navigation, [1] the pose stage (from the hand-over
+   * to the last worker's done, commands and replies included), [2] taking the results in.
+   */
+  readonly stageMs: Float64Array;
 }
 
 interface Pool {
@@ -139,6 +144,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   const claimed = new Uint8Array(characters.length);
   const hasher = createPoseHasher();
   const clock: StepClock = { dt, time: 0, frame: 0 };
+  const stageMs = new Float64Array(3);
   let frame = 0;
 
   const apply = (w: number, changes: FrameChanges | undefined): void => {
@@ -179,7 +185,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   };
 
   const world: SplitWorld = {
-    workers: k, assignment,
+    workers: k, assignment, stageMs,
     get frame() { return frame; },
     get time() { return frame / rate; },
     rate, characters, navigation,
@@ -189,7 +195,9 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
       for (let f = 0; f < nFrames; f++) {
         clock.time = frame / rate;
         clock.frame = frame;
+        const t0 = performance.now();
         navigation?.step(clock);
+        const t1 = performance.now();
         for (let i = 0; i < characters.length; i++) {
           const root = characters[i].root, s = states[i].root;
           for (let q = 0; q < 3; q++) { s[q] = root.position[q]; s[3 + q] = root.velocity[q]; }
@@ -200,6 +208,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
           const ops = pools[w].ops.splice(0);
           return { frame, ops };
         });
+        const t2 = performance.now();
         for (let i = 0; i < characters.length; i++) {
           const root = characters[i].root, s = states[i].root;
           for (let q = 0; q < 3; q++) { root.position[q] = s[q]; root.velocity[q] = s[3 + q]; }
@@ -215,6 +224,9 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
           }
         }
         replies.forEach((r, w) => apply(w, r as FrameChanges | undefined));
+        stageMs[0] = t1 - t0;
+        stageMs[1] = t2 - t1;
+        stageMs[2] = performance.now() - t2;
         frame++;
       }
     },

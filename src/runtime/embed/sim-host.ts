@@ -1,0 +1,81 @@
+/**
+ * Runs a scene simulation for the embedding runtime, wherever it lives (this thread or the
+ * simulation worker): answers requests (protocol.ts), writes each stepped frame into the
+ * render buffer, and collects notices (event transitions, tasks that ended, diagnostics).
+ */
+import type { TaskHandle } from '../../behavior/body/index.ts';
+import type { SceneSimulation } from '../scene/index.ts';
+import type { SimAnswers, SimNotice, SimRequest } from './protocol.ts';
+import type { RenderBuffer } from './render-buffer.ts';
+
+/** A simulation with its render buffer. */
+export class SimHost {
+  private logSeen = 0;
+  private diagnosticsSeen = 0;
+  private readonly tasks: { character: string; handle: TaskHandle; reported: boolean }[] = [];
+  private notices: SimNotice[] = [];
+
+  constructor(readonly sim: SceneSimulation, private readonly render: RenderBuffer) {
+    render.reset();
+    render.write(sim.frame, sim.world.characters);
+  }
+
+  /** Answers one request (throws for an unknown character: the caller reports it). */
+  handle<K extends SimRequest['kind']>(req: Extract<SimRequest, { kind: K }>): SimAnswers[K] {
+    const r = req as SimRequest;
+    const sim = this.sim;
+    switch (r.kind) {
+      case 'step': this.step(r.n); return { frame: sim.frame } as SimAnswers[K];
+      case 'hash': return { hash: sim.poseHash(), frame: sim.frame } as SimAnswers[K];
+      case 'startEvent': return { event: sim.startEvent(r.event, r.args ?? {}, r.priority === undefined ? {} : { priority: r.priority }) } as SimAnswers[K];
+      case 'message': sim.message(r.name, r.data ?? {}); return { frame: sim.frame } as SimAnswers[K];
+      case 'bodyStart': return { diagnostics: this.character(r.character).body.start(r.capability, r.args ?? {}) } as SimAnswers[K];
+      case 'bodyStop': return { diagnostics: this.character(r.character).body.stop(r.capability) } as SimAnswers[K];
+      case 'bodyState': return { state: this.character(r.character).body.state(r.capability) } as SimAnswers[K];
+      case 'actorStart': {
+        const handle = this.character(r.character).actor.start(r.capability, r.args ?? {});
+        this.tasks.push({ character: r.character, handle, reported: false });
+        return { task: handle.id, diagnostics: [...handle.diagnostics] } as SimAnswers[K];
+      }
+    }
+  }
+
+  private character(id: string) {
+    const c = this.sim.character(id);
+    if (c === undefined) throw new Error(`no character "${id}" in the scene`);
+    return c;
+  }
+
+  /** Steps n frames and writes the last into the render buffer. */
+  step(n: number): void {
+    if (n <= 0) return;
+    this.sim.step(n);
+    this.render.write(this.sim.frame, this.sim.world.characters);
+    this.collect();
+  }
+
+  /** Takes the notices gathered since the last call. */
+  takeNotices(): SimNotice[] {
+    const out = this.notices;
+    this.notices = [];
+    return out;
+  }
+
+  private collect(): void {
+    const log = this.sim.stage.scheduler.log;
+    for (; this.logSeen < log.length; this.logSeen++) {
+      const e = log[this.logSeen];
+      if ('kind' in e && e.kind === 'event') this.notices.push({ kind: 'event', time: e.time, event: e.event, status: e.status, ...(e.reason !== undefined ? { reason: e.reason } : {}) });
+    }
+    const ds = this.sim.diagnostics();
+    for (; this.diagnosticsSeen < ds.length; this.diagnosticsSeen++) this.notices.push({ kind: 'diagnostic', diagnostic: ds[this.diagnosticsSeen] });
+    for (const t of this.tasks) {
+      const s = t.handle.status();
+      if (t.reported || s === 'running') continue;
+      t.reported = true;
+      const reason = t.handle.reason();
+      this.notices.push({ kind: 'task', character: t.character, task: t.handle.id, status: s, ...(reason !== undefined ? { reason } : {}) });
+    }
+    this.notices.push({ kind: 'frame', frame: this.sim.frame, time: this.sim.time });
+  }
+}
