@@ -7,6 +7,7 @@ const BENCHES: Record<string, () => Promise<{ run(args: string[]): Promise<void>
   navmesh: () => import('./navmesh.ts'),
   crowd: () => import('./crowd.ts'),
   choreographers: () => import('./choreographers.ts'),
+  fullstack: () => import('./fullstack.ts'),
 };
 
 const [benchName, ...args] = process.argv.slice(2);
