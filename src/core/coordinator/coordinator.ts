@@ -134,6 +134,14 @@ export function checkMessage(type: AnyChoreographerType, id: string, message: Me
   return { message: { type: message.type, data: parsed.data } };
 }
 
+/** True when every translation and rotation of the pose is finite. Allocates: no. */
+function isFinitePose(p: Pose): boolean {
+  const t = p.t, r = p.r;
+  for (let i = 0; i < t.length; i++) if (t[i] - t[i] !== 0) return false;
+  for (let i = 0; i < r.length; i++) if (r[i] - r[i] !== 0) return false;
+  return true;
+}
+
 /** Instantiates a coordinator over a compiled graph. Bind-time: allocates. */
 export function createCoordinator(plan: CompiledGraph, options: CoordinatorOptions): Coordinator {
   return new PoseCoordinator(plan, options);
@@ -171,6 +179,13 @@ class PoseCoordinator implements Coordinator {
   private readonly sampled = new Map<string, SampledClip>();
   private readonly chorTypes: AnyChoreographerType[];
   private readonly reported: Diagnostic[] = [];
+  /** The last final pose that was finite and made without a throw. */
+  private readonly lastGoodT: Float32Array;
+  private readonly lastGoodR: Float32Array;
+  /** True from a faulty frame until the next good one. */
+  private faulted = false;
+  /** The operation running now (for fault reports). */
+  private opIndex = -1;
   readonly rootClaim: RootClaim;
   readonly morphTargets: readonly string[];
   readonly morphWeights: Float32Array;
@@ -188,6 +203,8 @@ class PoseCoordinator implements Coordinator {
     }
     // The output reads its input's slot: the final pose is that slot, with no copy.
     this.finalPose = this.slots[plan.outputSlot];
+    this.lastGoodT = this.finalPose.t.slice();
+    this.lastGoodR = this.finalPose.r.slice();
     this.refValid = new Uint8Array(plan.blends.length);
     this.morphTargets = [...(options.morphTargets ?? [])];
     this.morphWeights = new Float32Array(this.morphTargets.length);
@@ -305,10 +322,33 @@ class PoseCoordinator implements Coordinator {
   }
 
   update(step: StepClock, root: RootState, rng: RandomSource): Pose {
-    const ctx = this.ctx, plan = this.plan, slots = this.slots, shares = this.shares;
+    const ctx = this.ctx;
     ctx.dt = step.dt; ctx.time = step.time; ctx.frame = step.frame; ctx.root = root; ctx.rng = rng;
     this.rootClaim.active = false;
-    this.deliver();
+    this.opIndex = -1;
+    try {
+      this.deliver();
+      this.advanceParams(step);
+      this.runOps(ctx);
+    } catch (e) {
+      this.fault('coordinator/choreographer-threw', e);
+      this.notifyListeners();
+      return this.finalPose;
+    }
+    if (!isFinitePose(this.finalPose)) {
+      this.fault('coordinator/non-finite-pose', undefined);
+    } else {
+      this.faulted = false;
+      this.lastGoodT.set(this.finalPose.t);
+      this.lastGoodR.set(this.finalPose.r);
+    }
+    this.notifyListeners();
+    return this.finalPose;
+  }
+
+  /** Moves parameters toward their targets; recomputes weights and shares when any moved. */
+  private advanceParams(step: StepClock): void {
+    const plan = this.plan, shares = this.shares;
     const nParams = this.nParams;
     if (nParams > 0) {
       const current = this.current, previous = this.previous;
@@ -325,9 +365,15 @@ class PoseCoordinator implements Coordinator {
         computeShares(plan, this.weights, shares);
       }
     }
+  }
+
+  /** Runs the plan's operations in order (opIndex tells which one runs, for fault reports). */
+  private runOps(ctx: FrameContext): void {
+    const plan = this.plan, slots = this.slots, shares = this.shares;
     const ops = plan.ops;
     for (let k = 0; k < ops.length; k++) {
       const op = ops[k];
+      this.opIndex = k;
       switch (op.op) {
         case 'choreographer': {
           const c = plan.choreographers[op.index];
@@ -366,8 +412,43 @@ class PoseCoordinator implements Coordinator {
           break;
       }
     }
-    this.notifyListeners();
-    return this.finalPose;
+  }
+
+  /**
+   * A choreographer (or filter) threw, or the final pose is not finite: the character keeps
+   * its last good pose and root, and one diagnostic says who did it (until a good frame).
+   * Cold path.
+   */
+  private fault(code: 'coordinator/choreographer-threw' | 'coordinator/non-finite-pose', error: unknown): void {
+    const report = !this.faulted;
+    this.faulted = true;
+    if (report) this.report(this.faultDiagnostic(code, error));
+    this.finalPose.t.set(this.lastGoodT);
+    this.finalPose.r.set(this.lastGoodR);
+    this.rootClaim.active = false;
+  }
+
+  /** Who faulted: the node that threw, or the first choreographer whose shadow is not finite. */
+  private faultDiagnostic(code: 'coordinator/choreographer-threw' | 'coordinator/non-finite-pose', error: unknown): Diagnostic {
+    const ops = this.plan.ops;
+    const name = (k: number): string => {
+      const op = ops[k];
+      if (op === undefined) return 'the pose graph';
+      if (op.op === 'choreographer') return `"${this.plan.choreographers[op.index].nodeId}"`;
+      if (op.op === 'filter') return `filter "${this.plan.filters[op.index].nodeId}"`;
+      return `node ${k}`;
+    };
+    if (code === 'coordinator/choreographer-threw') {
+      const who = name(this.opIndex);
+      const why = error instanceof Error ? error.message : String(error);
+      return diagnostic(code, ['nodes', who.replace(/"/g, '')], `${who} threw (${why}); the character keeps its last good pose`);
+    }
+    let who = 'the pose graph';
+    for (let k = 0; k < ops.length; k++) {
+      const op = ops[k];
+      if (op.op === 'choreographer' && !isFinitePose(this.slots[this.plan.choreographers[op.index].slot])) { who = name(k); break; }
+    }
+    return diagnostic(code, ['nodes', who.replace(/"/g, '')], `${who} produced a pose that is not finite (NaN or infinite); the character keeps its last good pose`);
   }
 
   private index(name: string): number {

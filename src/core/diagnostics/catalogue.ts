@@ -143,6 +143,8 @@ export const DIAGNOSTIC_CATALOGUE = {
   'fbx/units': { severity: 'info', title: 'The unit scale read from the FBX file' },
   'fbx/textures-skipped': { severity: 'info', title: 'Textures and images in the FBX file were not loaded (import reads the skeleton and clips)' },
   // choreographers at run time (src/core/coordinator, src/choreographers)
+  'coordinator/choreographer-threw': { severity: 'error', title: 'A choreographer or filter threw; only its character is affected: it keeps its last good pose' },
+  'coordinator/non-finite-pose': { severity: 'error', title: 'A choreographer produced a NaN or infinite pose; its character keeps its last good pose' },
   'choreographer/unknown-message': { severity: 'warning', title: 'A message type the choreographer does not accept was refused' },
   'choreographer/bad-message': { severity: 'warning', title: 'A message whose data does not match its schema (a NaN or infinite target, a wrong type) was refused' },
   'choreographer/unknown-clip': { severity: 'warning', title: 'A clip is not in the character\'s library; the choreographer reports failure' },
