@@ -1,5 +1,5 @@
 /** Pose workers as browser module workers (the simulation worker starts them). */
-import type { SpawnPoseWorker } from '../workers/split-world.ts';
+import type { SpawnPoseWorker } from '../workers/worker-pool.ts';
 
 /** Starts a pose worker in a browser. */
 export const spawnBrowserPoseWorker: SpawnPoseWorker = () => {

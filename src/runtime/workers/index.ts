@@ -5,3 +5,4 @@ export * from './protocol.ts';
 export * from './coordinator-mirror.ts';
 export * from './pose-host.ts';
 export * from './split-world.ts';
+export * from './worker-pool.ts';

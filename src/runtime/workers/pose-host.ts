@@ -9,7 +9,7 @@ import type { ClipLibrary } from '../../core/clip/index.ts';
 import type { PoseNodeRegistry } from '../../core/coordinator/index.ts';
 import { createWorld, type World, type WorldSnapshot } from '../../core/world/index.ts';
 import { ByteChannel } from './channel.ts';
-import { DONE, FAILED, GO, OP, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, type FrameChanges, type FrameCommands, type PoseWorkerInit } from './protocol.ts';
+import { DONE, FAILED, GO, OP, OP_FRAME, READY, OP_RESTORE, OP_SNAPSHOT, OP_STOP, type FrameChanges, type FrameCommands, type PoseWorkerInit } from './protocol.ts';
 import { characterState, type CharacterState } from './shared-state.ts';
 
 /** What the host needs besides its init message. */
@@ -46,6 +46,8 @@ export class PoseHost {
     this.bypassed = this.chorIds.map((ids) => new Uint8Array(ids.length));
     this.world.characters.forEach((c, i) => c.coordinator.subscribe((m) => { this.heard.push([i, m]); }));
     for (let i = 0; i < this.states.length; i++) this.writeBack(i);
+    Atomics.store(this.control, this.base + READY, 1);
+    Atomics.notify(this.control, this.base + READY);
   }
 
   /** Every character's statuses and bypass flags as they stand (for the ready message). */

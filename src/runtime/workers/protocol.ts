@@ -9,9 +9,9 @@
 import type { WorldSceneDef } from '../../core/scene/index.ts';
 import type { CharacterShape } from './shared-state.ts';
 
-export const GO = 0, DONE = 1, OP = 2, FAILED = 3;
+export const GO = 0, DONE = 1, OP = 2, FAILED = 3, READY = 4;
 /** Int32 words per worker in the control array. */
-export const CONTROL_WORDS = 4;
+export const CONTROL_WORDS = 5;
 
 export const OP_FRAME = 1, OP_SNAPSHOT = 2, OP_RESTORE = 3, OP_STOP = 4;
 

@@ -1,6 +1,6 @@
 /** Pose workers as Node worker_threads (headless runs, the scenario script, tests, benches). */
 import { Worker } from 'node:worker_threads';
-import type { SpawnPoseWorker } from './split-world.ts';
+import type { SpawnPoseWorker } from './worker-pool.ts';
 
 /**
  * Starts a pose worker thread. Run from TypeScript sources (scripts, tests), the thread

@@ -16,32 +16,25 @@ import { skeletonForType, validateWorldScene, type WorldSceneDef } from '../../c
 import { createPoseHasher, hashWorldCharacters, rngForStream, type World, type WorldCharacter, type WorldEnv, type WorldSnapshot } from '../../core/world/index.ts';
 import type { Diagnostic } from '../../core/diagnostics/index.ts';
 import type { StepClock } from '../../core/coordinator/index.ts';
-import { ByteChannel } from './channel.ts';
 import { CoordinatorMirror } from './coordinator-mirror.ts';
-import {
-  CHANNEL_BYTES, CONTROL_WORDS, DONE, FAILED, GO, OP, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, SNAPSHOT_BYTES_PER_CHARACTER,
-  type FrameChanges, type PoseCommand, type PoseWorkerHello, type PoseWorkerInit,
-} from './protocol.ts';
+import { CHANNEL_BYTES, CONTROL_WORDS, SNAPSHOT_BYTES_PER_CHARACTER, type FrameChanges, type PoseWorkerInit } from './protocol.ts';
+import { PoseWorkerPool, type SpawnPoseWorker } from './worker-pool.ts';
 import { characterState, layoutStates, type CharacterShape, type CharacterState } from './shared-state.ts';
 
-/** A started pose worker, as the pool sees it. */
-export interface PoseWorkerHandle {
-  post(message: PoseWorkerInit): void;
-  onMessage(listener: (data: unknown) => void): void;
-  /** Called when the worker errs or exits. */
-  onExit(listener: (why: string) => void): void;
-  terminate(): void;
-}
-
-/** Starts one pose worker (Node: spawn-node.ts; browser: spawn-browser.ts). */
-export type SpawnPoseWorker = () => PoseWorkerHandle;
-
-/** Pool options. */
+/** Split world options. */
 export interface SplitWorldOptions {
   readonly workers: number;
   readonly spawn: SpawnPoseWorker;
-  /** How long a frame may take before the pool gives up on a worker (default 20 s). */
+  /** How long an operation may take before its worker counts as lost and is restarted (default 20 s). */
   readonly timeoutMs?: number;
+  /**
+   * Frames between checkpoints of the workers' state, which bound the input log a restart
+   * replays (default 600; 0: none, a restart replays from frame 0). A checkpoint costs about
+   * a snapshot: tens of kilobytes and about a millisecond per character.
+   */
+  readonly checkpointEvery?: number;
+  /** Told when a lost pose worker has been brought back. */
+  readonly onRecover?: (worker: number, why: string) => void;
 }
 
 /** The world with its pool. */
@@ -54,16 +47,8 @@ export interface SplitWorld extends World {
    * to the last worker's done, commands and replies included), [2] taking the results in.
    */
   readonly stageMs: Float64Array;
-}
-
-interface Pool {
-  readonly handle: PoseWorkerHandle;
-  readonly command: ByteChannel;
-  readonly reply: ByteChannel;
-  readonly ops: PoseCommand[];
-  /** Global indices of its characters. */
-  readonly chars: readonly number[];
-  exited: string | null;
+  /** Pose workers lost and brought back so far. */
+  readonly recoveries: number;
 }
 
 /** Builds a split world; resolves once every worker is ready. */
@@ -73,7 +58,6 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   const scene: WorldSceneDef = v.scene;
   const rate = env.rate ?? 60, dt = 1 / rate;
   const k = Math.max(1, Math.min(options.workers, scene.characters.length || 1));
-  const timeout = options.timeoutMs ?? 20_000;
   const sorted = [...scene.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
   const types = new Map(scene.characterTypes.map((t) => [t.id, t] as const));
   const bound = sorted.map((c) => {
@@ -86,48 +70,28 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   const layout = layoutStates(shapes);
   const stateBuffer = new SharedArrayBuffer(layout.bytes);
   const control = new SharedArrayBuffer(4 * CONTROL_WORDS * k);
-  const ctrl = new Int32Array(control);
   const assignment = Array.from({ length: k }, (_, w) => {
     const from = Math.floor((w * sorted.length) / k), to = Math.floor(((w + 1) * sorted.length) / k);
     return Array.from({ length: to - from }, (_, i) => from + i);
   });
   const states: CharacterState[] = shapes.map((s, i) => characterState(stateBuffer, layout.offsets[i], s));
 
-  const pools: Pool[] = [];
-  const ready: Promise<FrameChanges>[] = [];
-  for (let w = 0; w < k; w++) {
-    const chars = assignment[w];
+  const inits: PoseWorkerInit[] = assignment.map((chars, w) => {
     const replyBytes = CHANNEL_BYTES + SNAPSHOT_BYTES_PER_CHARACTER * chars.length;
     const channels = new SharedArrayBuffer(CHANNEL_BYTES + replyBytes);
-    const handle = options.spawn();
-    const pool: Pool = {
-      handle, ops: [], chars, exited: null,
-      command: new ByteChannel(channels, 0, CHANNEL_BYTES), reply: new ByteChannel(channels, CHANNEL_BYTES, replyBytes),
-    };
-    pools.push(pool);
-    ready.push(new Promise<FrameChanges>((resolve, reject) => {
-      handle.onMessage((data) => {
-        const hello = data as PoseWorkerHello;
-        if (hello.kind === 'ready') resolve(hello.changes);
-        else reject(new Error(`[workers] pose worker ${w} failed to start: ${hello.message}`));
-      });
-      handle.onExit((why) => { pool.exited = why; reject(new Error(`[workers] pose worker ${w} stopped: ${why}`)); });
-    }));
-    handle.post({
+    return {
       kind: 'init',
       scene: { seed: scene.seed, characterTypes: scene.characterTypes, characters: chars.map((i) => { const { nav: _n, ...c } = sorted[i]; return c; }) },
       ...(env.poseKernel !== undefined ? { poseKernel: env.poseKernel } : {}),
       control, controlBase: w * CONTROL_WORDS, state: stateBuffer, offsets: chars.map((i) => layout.offsets[i]), shapes: chars.map((i) => shapes[i]),
       command: { buffer: channels, offset: 0, bytes: CHANNEL_BYTES }, reply: { buffer: channels, offset: CHANNEL_BYTES, bytes: replyBytes },
-    });
-  }
-  let hellos: FrameChanges[];
-  try {
-    hellos = await Promise.all(ready);
-  } catch (e) {
-    for (const p of pools) p.handle.terminate();
-    throw e;
-  }
+    };
+  });
+  const { pool, hellos } = await PoseWorkerPool.start(inits, assignment, states, {
+    spawn: options.spawn, timeoutMs: options.timeoutMs ?? 20_000, checkpointEvery: options.checkpointEvery ?? 600,
+    ...(options.onRecover ? { onRecover: options.onRecover } : {}),
+  });
+  const pools = pool.members;
 
   const owner = new Int32Array(sorted.length), local = new Int32Array(sorted.length);
   assignment.forEach((chars, w) => chars.forEach((i, j) => { owner[i] = w; local[i] = j; }));
@@ -158,32 +122,6 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   hellos.forEach((h, w) => apply(w, h));
   for (const m of mirrors) m.absorb();
 
-  /** Starts `op` on every worker, then blocks until all are done; returns their replies. */
-  const run = (op: number, command: (w: number) => unknown): unknown[] => {
-    for (let w = 0; w < k; w++) {
-      const p = pools[w];
-      if (p.exited !== null) throw new Error(`[workers] pose worker ${w} stopped: ${p.exited}`);
-      p.command.write(command(w));
-      Atomics.store(ctrl, w * CONTROL_WORDS + OP, op);
-      Atomics.add(ctrl, w * CONTROL_WORDS + GO, 1);
-      Atomics.notify(ctrl, w * CONTROL_WORDS + GO);
-    }
-    const replies: unknown[] = [];
-    for (let w = 0; w < k; w++) {
-      const b = w * CONTROL_WORDS, want = Atomics.load(ctrl, b + GO);
-      const deadline = Date.now() + timeout;
-      for (let done = Atomics.load(ctrl, b + DONE); done !== want; done = Atomics.load(ctrl, b + DONE)) {
-        const left = deadline - Date.now();
-        if (left <= 0) throw new Error(`[workers] pose worker ${w} did not finish frame ${frame} within ${timeout} ms`);
-        Atomics.wait(ctrl, b + DONE, done, left);
-      }
-      const reply = pools[w].reply.read();
-      if (Atomics.load(ctrl, b + FAILED) === 1) throw new Error(`[workers] pose worker ${w} failed: ${(reply as { error: string }).error}`);
-      replies.push(reply);
-    }
-    return replies;
-  };
-
   const world: SplitWorld = {
     workers: k, assignment, stageMs,
     get frame() { return frame; },
@@ -204,10 +142,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
           s[6] = root.heading;
           s[7] = root.angularVelocity;
         }
-        const replies = run(OP_FRAME, (w) => {
-          const ops = pools[w].ops.splice(0);
-          return { frame, ops };
-        });
+        const replies = pool.frame(frame);
         const t2 = performance.now();
         for (let i = 0; i < characters.length; i++) {
           const root = characters[i].root, s = states[i].root;
@@ -223,16 +158,17 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
             claimed[i] = 0;
           }
         }
-        replies.forEach((r, w) => apply(w, r as FrameChanges | undefined));
+        replies.forEach((r, w) => apply(w, r));
         stageMs[0] = t1 - t0;
         stageMs[1] = t2 - t1;
         stageMs[2] = performance.now() - t2;
         frame++;
+        pool.maybeCheckpoint(frame);
       }
     },
     poseHash: () => hashWorldCharacters(hasher, characters),
     snapshot() {
-      const parts = run(OP_SNAPSHOT, () => undefined) as WorldSnapshot[];
+      const parts = pool.snapshot();
       const chars: WorldSnapshot['characters'][number][] = new Array(characters.length);
       parts.forEach((p, w) => p.characters.forEach((cs, j) => { chars[pools[w].chars[j]] = cs; }));
       return { frame, characters: chars, ...(navigation ? { navigation: navigation.snapshot() } : {}) };
@@ -241,7 +177,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
       if (navigation && s.navigation) navigation.restore(s.navigation);
       frame = s.frame;
       for (const p of pools) p.ops.length = 0;
-      const replies = run(OP_RESTORE, (w) => ({ frame: s.frame, characters: pools[w].chars.map((i) => s.characters[i]) }));
+      const replies = pool.restore(pools.map((p) => ({ frame: s.frame, characters: p.chars.map((i) => s.characters[i]) })));
       s.characters.forEach((cs, i) => {
         const root = characters[i].root;
         root.position.set(cs.position);
@@ -251,16 +187,11 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
         claimed[i] = cs.rootClaimed ? 1 : 0;
         mirrors[i].absorb();
       });
-      replies.forEach((r, w) => apply(w, r as FrameChanges));
+      replies.forEach((r, w) => apply(w, r));
     },
+    get recoveries() { return pool.recoveries; },
     dispose() {
-      for (let w = 0; w < k; w++) {
-        if (pools[w].exited !== null) continue;
-        Atomics.store(ctrl, w * CONTROL_WORDS + OP, OP_STOP);
-        Atomics.add(ctrl, w * CONTROL_WORDS + GO, 1);
-        Atomics.notify(ctrl, w * CONTROL_WORDS + GO);
-      }
-      for (const p of pools) { p.exited ??= 'disposed'; p.handle.terminate(); }
+      pool.dispose();
       navigation?.dispose();
     },
   };

@@ -3,7 +3,8 @@
  * plaza scene (crowd navigation, random choices in wander trees, a conversation, a phone
  * call, a ragdoll hit) gives the committed golden pose hash after 600 frames in one thread
  * and with 1, 2 and 4 pose workers; a snapshot taken in a split world and restored replays
- * to the same hash; a pose worker that dies is reported, not waited on for ever.
+ * to the same hash; a pose worker that dies (its exit seen, or no answer within the timeout)
+ * is restarted, restored from the last checkpoint and replayed, and the hash is still golden.
  */
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -69,13 +70,26 @@ describe('pose workers', () => {
     one.dispose();
   }, 120_000);
 
-  it('says which worker stopped when one dies, instead of waiting for ever', async () => {
-    const v = load('public/assets/scenes/conversation.json');
-    let victim: { terminate(): void } | undefined;
-    const world = await split(v.scene, 2, () => { const h = spawnNodePoseWorker(); victim ??= h; return h; });
-    world.step(5);
-    victim?.terminate();
-    await new Promise((r) => setTimeout(r, 200));
-    expect(() => world.step(1)).toThrow(/pose worker 0/);
-  }, 60_000);
+  for (const how of ['between frames', 'mid-frame (no answer)'] as const) {
+    it(`a pose worker that dies ${how} is restarted and its characters restored: the hash is the golden one`, async () => {
+      const v = load(GOLDEN.scene);
+      const spawned: { terminate(): void }[] = [];
+      const recovered: number[] = [];
+      const world = await createSplitWorld(worldSceneOf(v.scene), env.simulation, {
+        workers: 2, timeoutMs: 3000, checkpointEvery: 120, onRecover: (w) => recovered.push(w),
+        spawn: () => { const h = spawnNodePoseWorker(); spawned.push(h); return h; },
+      });
+      open.push(world);
+      const sim = createSceneSimulation(v.scene, v.library, env.simulation, world);
+      sim.step(250); // a checkpoint at 120 and 240, then 10 logged frames
+      spawned[1].terminate();
+      if (how === 'between frames') await new Promise((r) => setTimeout(r, 300)); // the exit is seen
+      sim.step(GOLDEN.frames - 250);
+      expect(recovered).toEqual([1]);
+      expect(world.recoveries).toBe(1);
+      expect(spawned.length).toBe(3);
+      expect(hex(sim.poseHash())).toBe(GOLDEN.hash);
+      sim.dispose();
+    }, 120_000);
+  }
 });

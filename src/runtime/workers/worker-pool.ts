@@ -1,0 +1,237 @@
+/**
+ * The pose worker pool: starts the workers, hands operations over through the control words
+ * and waits for them (Atomics, never spinning), and brings a lost worker back. A worker is
+ * lost when it exits or does not finish an operation within the timeout; it is then
+ * restarted from its init message, restored from the pool's last checkpoint of its
+ * characters (or from its start, frame 0) and replayed through the frames since with the
+ * same inputs, logged here (its commands and the roots it was given), which gives the same
+ * state bit for bit. All of it runs synchronously, so the world's step goes on as if nothing
+ * happened. Checkpoints (every `checkpointEvery` frames) bound the log.
+ */
+import type { WorldSnapshot } from '../../core/world/index.ts';
+import { ByteChannel } from './channel.ts';
+import {
+  CONTROL_WORDS, DONE, FAILED, GO, OP, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
+  type FrameChanges, type PoseCommand, type PoseWorkerHello, type PoseWorkerInit,
+} from './protocol.ts';
+import type { CharacterState } from './shared-state.ts';
+
+/** A started pose worker, as the pool sees it. */
+export interface PoseWorkerHandle {
+  post(message: PoseWorkerInit): void;
+  onMessage(listener: (data: unknown) => void): void;
+  /** Called when the worker errs or exits. */
+  onExit(listener: (why: string) => void): void;
+  terminate(): void;
+}
+
+/** Starts one pose worker (Node: spawn-node.ts; browser: runtime/embed/spawn-browser.ts). */
+export type SpawnPoseWorker = () => PoseWorkerHandle;
+
+interface LogEntry { readonly frame: number; readonly ops: readonly PoseCommand[]; readonly roots: Float64Array }
+
+/** One worker of the pool. */
+export interface PoolMember {
+  handle: PoseWorkerHandle;
+  readonly init: PoseWorkerInit;
+  readonly command: ByteChannel;
+  readonly reply: ByteChannel;
+  /** Commands for its characters' coordinators, queued for the next frame. */
+  readonly ops: PoseCommand[];
+  /** Global indices of its characters. */
+  readonly chars: readonly number[];
+  exited: string | null;
+  log: LogEntry[];
+  checkpoint: WorldSnapshot | null;
+}
+
+/** Pool options. */
+export interface PoolOptions {
+  readonly spawn: SpawnPoseWorker;
+  /** How long an operation may take before its worker counts as lost, ms. */
+  readonly timeoutMs: number;
+  /** Frames between checkpoints (0: none; a lost worker then replays from frame 0). */
+  readonly checkpointEvery: number;
+  /** Told of each recovery. */
+  readonly onRecover?: (worker: number, why: string) => void;
+}
+
+/** The pool. */
+export class PoseWorkerPool {
+  /** Workers brought back so far. */
+  recoveries = 0;
+
+  private constructor(
+    private readonly ctrl: Int32Array, readonly members: PoolMember[], private readonly states: readonly CharacterState[],
+    private readonly options: PoolOptions,
+  ) {}
+
+  /** Starts every worker; resolves with the pool and each worker's first statuses. */
+  static async start(inits: readonly PoseWorkerInit[], chars: readonly (readonly number[])[], states: readonly CharacterState[], options: PoolOptions): Promise<{ pool: PoseWorkerPool; hellos: FrameChanges[] }> {
+    const members: PoolMember[] = [];
+    const ready: Promise<FrameChanges>[] = inits.map((init, w) => {
+      const handle = options.spawn();
+      const member: PoolMember = {
+        handle, init, ops: [], chars: chars[w], exited: null, log: [], checkpoint: null,
+        command: new ByteChannel(init.command.buffer, init.command.offset, init.command.bytes),
+        reply: new ByteChannel(init.reply.buffer, init.reply.offset, init.reply.bytes),
+      };
+      members.push(member);
+      const started = new Promise<FrameChanges>((resolve, reject) => {
+        handle.onMessage((data) => {
+          const hello = data as PoseWorkerHello;
+          if (hello.kind === 'ready') resolve(hello.changes);
+          else reject(new Error(`[workers] pose worker ${w} failed to start: ${hello.message}`));
+        });
+        handle.onExit((why) => { member.exited = why; reject(new Error(`[workers] pose worker ${w} stopped: ${why}`)); });
+      });
+      handle.post(init);
+      return started;
+    });
+    try {
+      const hellos = await Promise.all(ready);
+      return { pool: new PoseWorkerPool(new Int32Array(inits[0].control), members, states, options), hellos };
+    } catch (e) {
+      for (const m of members) m.handle.terminate();
+      throw e;
+    }
+  }
+
+  /** Runs frame `frame` on every worker (each takes its queued commands); returns their replies. */
+  frame(frame: number): (FrameChanges | undefined)[] {
+    const entries = this.members.map((m) => {
+      const roots = new Float64Array(8 * m.chars.length);
+      m.chars.forEach((i, j) => roots.set(this.states[i].root, 8 * j));
+      const e: LogEntry = { frame, ops: m.ops.splice(0), roots };
+      m.log.push(e);
+      return e;
+    });
+    return this.runAll(OP_FRAME, (w) => ({ frame, ops: entries[w].ops }), (w) => this.writeRoots(w, entries[w].roots)) as (FrameChanges | undefined)[];
+  }
+
+  /** Every worker's snapshot of its characters. */
+  snapshot(): WorldSnapshot[] {
+    return this.runAll(OP_SNAPSHOT, () => undefined) as WorldSnapshot[];
+  }
+
+  /** Restores every worker from its part; the parts become the checkpoint. */
+  restore(parts: readonly WorldSnapshot[]): FrameChanges[] {
+    const out = this.runAll(OP_RESTORE, (w) => parts[w]) as FrameChanges[];
+    this.members.forEach((m, w) => { m.checkpoint = parts[w]; m.log = []; });
+    return out;
+  }
+
+  /** Takes a checkpoint if `frame` (frames done) is due. */
+  maybeCheckpoint(frame: number): void {
+    const every = this.options.checkpointEvery;
+    if (every <= 0 || frame % every !== 0) return;
+    const parts = this.snapshot();
+    this.members.forEach((m, w) => { m.checkpoint = parts[w]; m.log = []; });
+  }
+
+  /** Tells every worker to stop, and terminates them. */
+  dispose(): void {
+    this.members.forEach((m, w) => {
+      if (m.exited === null) this.issue(w, OP_STOP, undefined);
+      m.exited = 'disposed';
+      m.handle.terminate();
+    });
+  }
+
+  /**
+   * Issues `op` to every worker and waits for all; a lost worker is recovered and, unless the
+   * recovery's replay already covered the op (a frame), the op is issued again. `before`
+   * rewrites a worker's inputs after a recovery (the replay used shared memory).
+   */
+  private runAll(op: number, command: (w: number) => unknown, before?: (w: number) => void): unknown[] {
+    const k = this.members.length;
+    const replies: unknown[] = new Array(k);
+    const replayed = new Uint8Array(k);
+    for (let w = 0; w < k; w++) {
+      if (this.members[w].exited !== null) {
+        const last = this.recover(w, this.members[w].exited as string);
+        if (op === OP_FRAME) { replies[w] = last; replayed[w] = 1; continue; }
+      }
+      before?.(w);
+      this.issue(w, op, command(w));
+    }
+    for (let w = 0; w < k; w++) {
+      if (replayed[w] === 1) continue;
+      if (this.await(w)) { replies[w] = this.read(w); continue; }
+      const last = this.recover(w, `no answer within ${this.options.timeoutMs} ms`);
+      if (op === OP_FRAME) { replies[w] = last; continue; }
+      before?.(w);
+      this.issue(w, op, command(w));
+      if (!this.await(w)) throw new Error(`[workers] pose worker ${w} was restarted and still does not answer`);
+      replies[w] = this.read(w);
+    }
+    return replies;
+  }
+
+  private issue(w: number, op: number, command: unknown): void {
+    const b = w * CONTROL_WORDS, ctrl = this.ctrl;
+    this.members[w].command.write(command);
+    Atomics.store(ctrl, b + OP, op);
+    Atomics.add(ctrl, b + GO, 1);
+    Atomics.notify(ctrl, b + GO);
+  }
+
+  /** Blocks until worker w is done with its operation; false after the timeout. */
+  private await(w: number): boolean {
+    const b = w * CONTROL_WORDS, ctrl = this.ctrl, want = Atomics.load(ctrl, b + GO);
+    const deadline = Date.now() + this.options.timeoutMs;
+    for (let done = Atomics.load(ctrl, b + DONE); done !== want; done = Atomics.load(ctrl, b + DONE)) {
+      const left = deadline - Date.now();
+      if (left <= 0) return false;
+      Atomics.wait(ctrl, b + DONE, done, left);
+    }
+    return true;
+  }
+
+  private read(w: number): unknown {
+    const reply = this.members[w].reply.read();
+    if (Atomics.load(this.ctrl, w * CONTROL_WORDS + FAILED) === 1) throw new Error(`[workers] pose worker ${w} failed: ${(reply as { error: string }).error}`);
+    return reply;
+  }
+
+  private writeRoots(w: number, roots: Float64Array): void {
+    this.members[w].chars.forEach((i, j) => this.states[i].root.set(roots.subarray(8 * j, 8 * j + 8)));
+  }
+
+  /**
+   * Restarts worker w, restores its checkpoint and replays its log (during a frame the log
+   * ends with that frame's entry); returns the last replayed frame's reply. Synchronous: the
+   * new thread starts on its own, and this one waits for it.
+   */
+  private recover(w: number, why: string): unknown {
+    const m = this.members[w], b = w * CONTROL_WORDS, ctrl = this.ctrl;
+    m.handle.terminate();
+    for (let q = 0; q < CONTROL_WORDS; q++) Atomics.store(ctrl, b + q, 0);
+    const handle = this.options.spawn();
+    m.handle = handle;
+    m.exited = null;
+    handle.onMessage(() => {});
+    handle.onExit((reason) => { m.exited = reason; });
+    handle.post(m.init);
+    const deadline = Date.now() + Math.max(this.options.timeoutMs, 30_000);
+    while (Atomics.load(ctrl, b + READY) !== 1) {
+      const left = deadline - Date.now();
+      if (left <= 0) throw new Error(`[workers] pose worker ${w} was lost (${why}) and could not be restarted`);
+      Atomics.wait(ctrl, b + READY, 0, left);
+    }
+    const step = (op: number, command: unknown): unknown => {
+      this.issue(w, op, command);
+      if (!this.await(w)) throw new Error(`[workers] pose worker ${w} was restarted and does not answer`);
+      return this.read(w);
+    };
+    if (m.checkpoint !== null) step(OP_RESTORE, m.checkpoint);
+    let last: unknown;
+    for (const e of m.log) {
+      this.writeRoots(w, e.roots);
+      last = step(OP_FRAME, { frame: e.frame, ops: e.ops });
+    }
+    this.recoveries++;
+    this.options.onRecover?.(w, why);
+    return last;
+  }
+}
