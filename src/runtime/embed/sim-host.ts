@@ -29,11 +29,12 @@ export class SimHost {
       case 'hash': return { hash: sim.poseHash(), frame: sim.frame } as SimAnswers[K];
       case 'startEvent': return { event: sim.startEvent(r.event, r.args ?? {}, r.priority === undefined ? {} : { priority: r.priority }) } as SimAnswers[K];
       case 'message': sim.message(r.name, r.data ?? {}); return { frame: sim.frame } as SimAnswers[K];
-      case 'bodyStart': return { diagnostics: this.character(r.character).body.start(r.capability, r.args ?? {}) } as SimAnswers[K];
-      case 'bodyStop': return { diagnostics: this.character(r.character).body.stop(r.capability) } as SimAnswers[K];
+      case 'bodyStart': this.character(r.character); return { diagnostics: sim.bodyStart(r.character, r.capability, r.args ?? {}) } as SimAnswers[K];
+      case 'bodyStop': this.character(r.character); return { diagnostics: sim.bodyStop(r.character, r.capability) } as SimAnswers[K];
       case 'bodyState': return { state: this.character(r.character).body.state(r.capability) } as SimAnswers[K];
       case 'actorStart': {
-        const handle = this.character(r.character).actor.start(r.capability, r.args ?? {});
+        this.character(r.character);
+        const handle = sim.actorStart(r.character, r.capability, r.args ?? {});
         this.tasks.push({ character: r.character, handle, reported: false });
         return { task: handle.id, diagnostics: [...handle.diagnostics] } as SimAnswers[K];
       }
@@ -76,6 +77,7 @@ export class SimHost {
       const reason = t.handle.reason();
       this.notices.push({ kind: 'task', character: t.character, task: t.handle.id, status: s, ...(reason !== undefined ? { reason } : {}) });
     }
+    for (let i = this.tasks.length - 1; i >= 0; i--) if (this.tasks[i].reported) this.tasks.splice(i, 1);
     this.notices.push({ kind: 'frame', frame: this.sim.frame, time: this.sim.time });
   }
 }
