@@ -18,14 +18,26 @@ export default defineConfig({
     timeout: 15_000,
     toHaveScreenshot: { threshold: 0, maxDiffPixels: 0, animations: 'disabled' },
   },
-  webServer: {
-    command: 'npx vite build && npx vite preview --port 4173 --strictPort',
-    url: 'http://localhost:4173',
-    reuseExistingServer: !isCI,
-    timeout: 120_000,
-    stdout: 'ignore',
-    stderr: 'pipe',
-  },
+  webServer: [
+    {
+      command: 'npx vite build && npx vite preview --port 4173 --strictPort',
+      url: 'http://localhost:4173',
+      reuseExistingServer: !isCI,
+      timeout: 120_000,
+      stdout: 'ignore',
+      stderr: 'pipe',
+    },
+    {
+      // The embedding examples (e2e/embed.spec.ts): the built library and React page, served
+      // from the project root with the cross-origin-isolation headers.
+      command: 'npm run -s build:lib && npm run -s build:examples && node scripts/serve-static.mjs 4174',
+      url: 'http://localhost:4174/examples/embed/plain.html',
+      reuseExistingServer: !isCI,
+      timeout: 180_000,
+      stdout: 'ignore',
+      stderr: 'pipe',
+    },
+  ],
   use: {
     baseURL: 'http://localhost:4173',
     browserName: 'chromium',

@@ -286,6 +286,10 @@ class PhysicalReaction implements Choreographer {
     this.state.pending = true;
   }
 
+  dispose(): void {
+    this.sim.dispose();
+  }
+
   status(): string {
     return this.state.phase;
   }

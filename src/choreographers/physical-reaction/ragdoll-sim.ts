@@ -68,6 +68,13 @@ function arcFrom(out: Float64Array, o: number, axis: number, d: Float64Array, do
 }
 
 /** One reaction's Rapier world and the scratch to read it. */
+
+let liveWorlds = 0;
+/** Rapier worlds of ragdolls in this thread not yet freed (ragdolls exist only while they act). */
+export function liveRagdollWorlds(): number {
+  return liveWorlds;
+}
+
 export class RagdollSim {
   private world: RapierNs.World | null = null;
   private readonly bodies: (RapierNs.RigidBody | null)[];
@@ -142,6 +149,7 @@ export class RagdollSim {
 
   /** Frees the world (the ragdoll sleeps). */
   dispose(): void {
+    if (this.world !== null) liveWorlds--;
     this.world?.free();
     this.world = null;
     this.bodies.fill(null);
@@ -155,6 +163,7 @@ export class RagdollSim {
     computeWorldTransforms(sk, start.prevT, start.prevR, this.prevWT, this.prevWR);
     this.computeCarried();
     const world = new R.World({ x: 0, y: -9.81 * o.gravityScale, z: 0 });
+    liveWorlds++;
     world.timestep = start.dt / this.substeps;
     // Four inner PGS iterations per solver pass: a loaded limit (a knee under the body) creeps past its
     // bound with one, and the motors fall well short of their stiffness.

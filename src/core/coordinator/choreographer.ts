@@ -145,6 +145,8 @@ export interface Choreographer {
   onBroadcast?(message: Message): void;
   /** Its status for the Actor layer, e.g. "playing" / "done" (optional). */
   status?(): string;
+  /** Frees what it holds outside the JS heap (a physics world), when its coordinator is disposed (optional). */
+  dispose?(): void;
 }
 
 /** A registered choreographer type: how to make instances of it. */

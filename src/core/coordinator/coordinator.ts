@@ -110,6 +110,8 @@ export interface Coordinator {
   status(choreographerId: string): string | undefined;
   snapshot(): CoordinatorSnapshot;
   restore(snapshot: CoordinatorSnapshot): void;
+  /** Frees what its choreographers hold outside the JS heap; it must not be updated afterwards. */
+  dispose(): void;
 }
 
 /**
@@ -527,6 +529,10 @@ class PoseCoordinator implements Coordinator {
 
   private nodeStates(): object[] {
     return [...this.chors.map((c) => c.state), ...this.filters.map((f) => f.state), ...this.probes.map((p) => p.state)];
+  }
+
+  dispose(): void {
+    for (const c of this.chors) c.dispose?.();
   }
 
   snapshot(): CoordinatorSnapshot {

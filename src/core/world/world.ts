@@ -93,7 +93,7 @@ export interface World {
   readonly navigation: SceneNavigation | undefined;
   /** Which blend kernel the coordinators run. */
   readonly poseKernel: 'wasm' | 'js';
-  /** Frees the pose arena and navigation (its native memory); the world must not be stepped afterwards. */
+  /** Frees the coordinators' native objects (ragdoll physics), the pose arena and navigation; the world must not be stepped afterwards. */
   dispose(): void;
 }
 
@@ -254,6 +254,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     navigation,
     poseKernel,
     dispose() {
+      for (const c of characters) c.coordinator.dispose();
       navigation?.dispose();
       arena?.dispose();
     },

@@ -11,7 +11,10 @@ import type { BodyArgs, BodyState, TaskEnd } from '../../behavior/body/index.ts'
 import type { TreeArgs } from '../../behavior/tree/index.ts';
 import type { Diagnostic } from '../../core/diagnostics/index.ts';
 import { skeletonForType } from '../../core/scene/index.ts';
+import { liveRagdollWorlds } from '../../choreographers/physical-reaction/index.ts';
+import { liveWasmPoseArenas } from '../../core/pose/index.ts';
 import { createFixedStepLoop } from '../../core/world/index.ts';
+import { recastLiveObjects } from '../../nav-recast/index.ts';
 import { createSceneSimulation, loadStandardEnv, validateSceneDocument, type SceneDocument } from '../scene/index.ts';
 import type { RuntimeMode, SimAnswers, SimNotice, SimRequest } from './protocol.ts';
 import { RenderBuffer, renderBufferBytes } from './render-buffer.ts';
@@ -72,12 +75,23 @@ export interface AdaptWorld {
   poseHash(): Promise<number>;
   /** Listens to notices of one kind; returns the unsubscribe. */
   on<K extends WorldEventName>(name: K, handler: (notice: Extract<SimNotice, { kind: K }>) => void): () => void;
+  /** What it holds now (a test checks dispose frees it all). */
+  resources(): WorldResources;
   /** Stops everything: workers terminated, GPU resources and WebAssembly memory freed. */
   dispose(): void;
 }
 
+/** Live resources: workers this world started, three.js GPU objects, WebAssembly objects in this thread. */
+export interface WorldResources {
+  readonly workers: number;
+  readonly gpu: { readonly geometries: number; readonly textures: number };
+  readonly wasm: { readonly poseArenas: number; readonly ragdollWorlds: number; readonly recastObjects: number };
+}
+
 /** The transport to the simulation: in this thread or in the simulation worker. */
 interface Transport {
+  /** Workers it started and runs (the simulation worker and its pose workers). */
+  readonly workers: number;
   request<K extends SimRequest['kind']>(req: Extract<SimRequest, { kind: K }>): Promise<SimAnswers[K]>;
   play(): void;
   pause(): void;
@@ -167,6 +181,14 @@ export async function createWorld(options: WorldOptions): Promise<AdaptWorld> {
       set.add(h);
       return () => { set.delete(h); };
     },
+    resources() {
+      const mem = view?.viewer.renderer.info.memory;
+      return {
+        workers: disposed ? 0 : transport.workers,
+        gpu: { geometries: mem?.geometries ?? 0, textures: mem?.textures ?? 0 },
+        wasm: { poseArenas: liveWasmPoseArenas(), ragdollWorlds: liveRagdollWorlds(), recastObjects: recastLiveObjects() },
+      };
+    },
     dispose() {
       if (disposed) return;
       disposed = true;
@@ -202,6 +224,7 @@ function mainTransport(host: SimHost, dispatch: (n: readonly SimNotice[]) => voi
     timer = setTimeout(tick, 1000 / 120);
   };
   return {
+    workers: 0,
     request: (req) => {
       try {
         const value = host.handle(req);
@@ -221,11 +244,12 @@ async function workerTransport(doc: unknown, workers: number, render: RenderBuff
   const worker = new Worker(new URL('./sim-worker.browser.ts', import.meta.url), { type: 'module' });
   const pending = new Map<number, { resolve: (v: never) => void; reject: (e: Error) => void }>();
   let nextId = 1;
+  let poseWorkers = 0;
   const post = (m: SimWorkerInput): void => worker.postMessage(m);
   await new Promise<void>((resolve, reject) => {
     worker.onmessage = (e: MessageEvent) => {
-      const m = e.data as { kind: string; id?: number; value?: unknown; error?: string; notices?: SimNotice[]; message?: string };
-      if (m.kind === 'ready') resolve();
+      const m = e.data as { kind: string; id?: number; value?: unknown; error?: string; notices?: SimNotice[]; message?: string; workers?: number };
+      if (m.kind === 'ready') { poseWorkers = m.workers ?? 0; resolve(); }
       else if (m.kind === 'failed') reject(new Error(`[runtime] the simulation worker failed: ${m.message ?? ''}`));
       else if (m.kind === 'notices') dispatch(m.notices ?? []);
       else if (m.kind === 'answer' && m.id !== undefined) {
@@ -238,6 +262,7 @@ async function workerTransport(doc: unknown, workers: number, render: RenderBuff
     post({ kind: 'init', doc, workers, render: render.buffer as SharedArrayBuffer, joints });
   });
   return {
+    workers: 1 + poseWorkers,
     request: (req) => new Promise((resolve, reject) => {
       const id = nextId++;
       pending.set(id, { resolve: resolve as (v: never) => void, reject });

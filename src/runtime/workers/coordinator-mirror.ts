@@ -115,6 +115,9 @@ export class CoordinatorMirror implements Coordinator {
     throw new Error('[workers] restore a mirrored coordinator through its world (world.restore())');
   }
 
+  /** Nothing to free here: the coordinator and its native objects live in the worker. */
+  dispose(): void {}
+
   private report(d: Diagnostic): void {
     if (this.reported.length >= MAX_COORDINATOR_DIAGNOSTICS) this.reported.shift();
     this.reported.push(d);

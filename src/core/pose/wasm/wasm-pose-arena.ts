@@ -193,6 +193,12 @@ export function createWasmPoseArena(options: WasmPoseArenaOptions): WasmPoseAren
   return new Arena(cap);
 }
 
+let liveArenas = 0;
+/** WebAssembly pose arenas made in this thread and not yet disposed (a resource check for embedders' tests). */
+export function liveWasmPoseArenas(): number {
+  return liveArenas;
+}
+
 class Arena implements WasmPoseArena {
   readonly memory: WebAssembly.Memory;
   readonly capacityBytes: number;
@@ -213,6 +219,7 @@ class Arena implements WasmPoseArena {
   private readonly rests = new WeakMap<SkeletonDef, WasmRest>();
 
   constructor(capacityBytes: number) {
+    liveArenas++;
     this.capacityBytes = capacityBytes;
     this.limit = TABLE_BYTES + capacityBytes;
     const pages = Math.ceil(this.limit / PAGE_BYTES);
@@ -403,6 +410,7 @@ class Arena implements WasmPoseArena {
   }
 
   dispose(): void {
+    if (!this.isDisposed) liveArenas--;
     this.isDisposed = true;
   }
 
