@@ -83,3 +83,27 @@ test.describe('scene page', () => {
     expect(requests.filter((u) => u.includes('assets.example.org'))).toEqual([]);
   });
 });
+
+test('without cross-origin isolation the page falls back to one thread and says so, with the same hash', async ({ page }) => {
+  // serve the page without the two isolation headers, as a host that cannot send them would
+  await page.route('**/scene.html*', async (route) => {
+    const response = await route.fetch();
+    const headers = { ...response.headers() };
+    delete headers['cross-origin-opener-policy'];
+    delete headers['cross-origin-embedder-policy'];
+    await route.fulfill({ response, headers });
+  });
+  const errors = await open(page, 'workers=2');
+  await page.evaluate(() => window.__adapt!.ready);
+  expect(await page.evaluate(() => crossOriginIsolated)).toBe(false);
+  expect(await page.evaluate(() => window.__adapt!.mode?.())).toBe('main');
+  await expect(page.locator('#status')).toHaveText(/not cross-origin isolated/);
+  await page.evaluate(() => window.__adapt!.step(120));
+  const isolated = await page.context().newPage();
+  await open(isolated, 'workers=2');
+  await isolated.evaluate(() => window.__adapt!.ready);
+  expect(await isolated.evaluate(() => window.__adapt!.mode?.())).toBe('shared');
+  await isolated.evaluate(() => window.__adapt!.step(120));
+  expect(await hex(page)).toBe(await hex(isolated));
+  expect(errors).toEqual([]);
+});
