@@ -1,9 +1,10 @@
 /**
- * `npm run bench -- fullstack [--json] [--frames F] [--warmup W] [--sizes 150,500,1000,2000] [--workers 1,2]`:
+ * `npm run bench -- fullstack [--json] [--frames F] [--warmup W] [--sizes 150,500,1000,2000] [--workers 0,1,2]`:
  * the full step of issue 7 in Node worker_threads: navigation (Recast, Detour crowd) and
  * behavior (30 Hz, a `wander` personal tree on every character) on the main thread, the
  * default character type's whole pose graph on every character in K pose workers (poses in
- * shared memory: runtime/workers' split world), with gaze active on half of the characters
+ * shared memory: runtime/workers' split world; 0 workers: everything in one thread, the
+ * runtime's fallback without cross-origin isolation), with gaze active on half of the characters
  * (index % 2 === 0) and reach on a quarter (index % 4 === 1), both re-aimed every 30 frames
  * through the character's Body. Scene: bench/fullstack-scene.ts (one character per 4 m^2).
  *
@@ -38,7 +39,7 @@ const BAR_P99_2000_MS = 16.7;
 interface Row {
   n: number; workers: number; medianMs: number; p99Ms: number; poseMedianMs: number; navMedianMs: number;
   /** Not in the JSON: the rest of the frame, the memory, and what the characters were doing. */
-  absorbMedianMs: number; restMedianMs: number; rss: number; rssGrowth: number; walking: number; gazing: number; reaching: number; diagnostics: number; setupS: number;
+  absorbMedianMs: number; restMedianMs: number; checkpointMs: number; rss: number; rssGrowth: number; walking: number; gazing: number; reaching: number; diagnostics: number; setupS: number;
 }
 
 function quantile(sorted: Float64Array, q: number): number {
@@ -87,10 +88,13 @@ async function benchOne(n: number, workers: number, warmup: number, frames: numb
   gc();
   const rssBefore = process.memoryUsage().rss;
   const t0 = performance.now();
-  const world: SplitWorld = await createSplitWorld(worldSceneOf(v.scene), env.simulation, { workers, spawn: spawnNodePoseWorker });
+  // 0 workers: the one-thread simulation (the runtime's fallback without cross-origin isolation).
+  // Checkpoints are timed once below instead of landing in some measured frames.
+  const split: SplitWorld | undefined = workers > 0 ? await createSplitWorld(worldSceneOf(v.scene), env.simulation, { workers, spawn: spawnNodePoseWorker, checkpointEvery: 0 }) : undefined;
   let sim: SceneSimulation | undefined;
   try {
-    sim = createSceneSimulation(v.scene, v.library, env.simulation, world);
+    sim = createSceneSimulation(v.scene, v.library, env.simulation, split);
+    const world = sim.world;
     for (const d of world.navigation?.diagnostics ?? []) if (d.severity === 'error') throw new Error(`[fullstack] navigation: ${d.code}: ${d.message}`);
     const setupS = (performance.now() - t0) / 1000;
     let f = 0;
@@ -105,7 +109,7 @@ async function benchOne(n: number, workers: number, warmup: number, frames: numb
       const a = performance.now();
       sim.step(1);
       wall[k] = performance.now() - a;
-      nav[k] = world.stageMs[0]; pose[k] = world.stageMs[1]; absorb[k] = world.stageMs[2];
+      if (split) { nav[k] = split.stageMs[0]; pose[k] = split.stageMs[1]; absorb[k] = split.stageMs[2]; } else { nav[k] = NaN; pose[k] = NaN; absorb[k] = NaN; }
       rest[k] = wall[k] - nav[k] - pose[k] - absorb[k];
     }
     // What the characters were doing at the end (a sanity check that the work is there).
@@ -117,14 +121,17 @@ async function benchOne(n: number, workers: number, warmup: number, frames: numb
       if (g !== undefined && g !== 'idle') gazing++;
       if (r !== undefined && r !== 'idle') reaching++;
     }
+    // One checkpoint (each worker snapshots its coordinators and posts a clone; the split world takes one every 600 frames by default).
+    let checkpointMs = NaN;
+    if (split) { const c0 = performance.now(); split.checkpoint(); checkpointMs = performance.now() - c0; }
     for (const s of [wall, pose, nav, absorb, rest]) s.sort();
     const r3 = (x: number) => Math.round(x * 1000) / 1000;
     return {
       n, workers, medianMs: r3(quantile(wall, 0.5)), p99Ms: r3(quantile(wall, 0.99)), poseMedianMs: r3(quantile(pose, 0.5)), navMedianMs: r3(quantile(nav, 0.5)),
-      absorbMedianMs: r3(quantile(absorb, 0.5)), restMedianMs: r3(quantile(rest, 0.5)), rss, rssGrowth: rss - rssBefore, walking, gazing, reaching, diagnostics: sim.diagnostics().length, setupS,
+      absorbMedianMs: r3(quantile(absorb, 0.5)), restMedianMs: r3(quantile(rest, 0.5)), rss, rssGrowth: rss - rssBefore, walking, gazing, reaching, diagnostics: sim.diagnostics().length, setupS, checkpointMs: r3(checkpointMs),
     };
   } finally {
-    if (sim) sim.dispose(); else world.dispose();
+    if (sim) sim.dispose(); else split?.dispose();
     gc();
     await sleep(300); // let the terminated workers' isolates and WASM memories go
   }
@@ -138,7 +145,7 @@ export async function run(args: string[]): Promise<void> {
   const framesOpt = option(args, '--frames', '');
   const warmup = Number(option(args, '--warmup', '120'));
   const sizes = option(args, '--sizes', '150,500,1000,2000').split(',').map(Number);
-  const workerCounts = option(args, '--workers', '1,2').split(',').map(Number);
+  const workerCounts = option(args, '--workers', '0,1,2').split(',').map(Number);
   const env = await loadStandardEnv();
   const rows: Row[] = [];
   const started = performance.now();
@@ -153,9 +160,9 @@ export async function run(args: string[]): Promise<void> {
   const totalS = (performance.now() - started) / 1000;
 
   console.log(`fullstack: ${rows.length} runs in ${totalS.toFixed(0)} s, warm-up ${warmup} frames; times in ms per 60 Hz frame (wall of sim.step(1))`);
-  console.log('    n  workers  median    p99  nav med  pose med  absorb med  rest med  rss MiB  +MiB  walking  gazing  reaching  diags');
+  console.log('    n  workers  median    p99  nav med  pose med  absorb med  rest med  ckpt ms  rss MiB  +MiB  walking  gazing  reaching  diags');
   for (const r of rows) {
-    console.log(`${String(r.n).padStart(5)}  ${String(r.workers).padStart(7)}  ${r.medianMs.toFixed(2).padStart(6)}  ${r.p99Ms.toFixed(2).padStart(5)}  ${r.navMedianMs.toFixed(2).padStart(7)}  ${r.poseMedianMs.toFixed(2).padStart(8)}  ${r.absorbMedianMs.toFixed(2).padStart(10)}  ${r.restMedianMs.toFixed(2).padStart(8)}  ${(r.rss / 2 ** 20).toFixed(0).padStart(7)}  ${(r.rssGrowth / 2 ** 20).toFixed(0).padStart(4)}  ${String(r.walking).padStart(7)}  ${String(r.gazing).padStart(6)}  ${String(r.reaching).padStart(8)}  ${String(r.diagnostics).padStart(5)}`);
+    console.log(`${String(r.n).padStart(5)}  ${String(r.workers).padStart(7)}  ${r.medianMs.toFixed(2).padStart(6)}  ${r.p99Ms.toFixed(2).padStart(5)}  ${r.navMedianMs.toFixed(2).padStart(7)}  ${r.poseMedianMs.toFixed(2).padStart(8)}  ${r.absorbMedianMs.toFixed(2).padStart(10)}  ${r.restMedianMs.toFixed(2).padStart(8)}  ${r.checkpointMs.toFixed(1).padStart(7)}  ${(r.rss / 2 ** 20).toFixed(0).padStart(7)}  ${(r.rssGrowth / 2 ** 20).toFixed(0).padStart(4)}  ${String(r.walking).padStart(7)}  ${String(r.gazing).padStart(6)}  ${String(r.reaching).padStart(8)}  ${String(r.diagnostics).padStart(5)}`);
   }
   console.log('(pose = roots to shared memory, the workers\' frame, their replies; rest = behavior at 30 Hz, props and balls; walking/gazing/reaching: characters doing so at the last frame)');
 

@@ -9,7 +9,10 @@ import type { ClipLibrary } from '../../core/clip/index.ts';
 import type { PoseNodeRegistry } from '../../core/coordinator/index.ts';
 import { createWorld, type World, type WorldSnapshot } from '../../core/world/index.ts';
 import { ByteChannel } from './channel.ts';
-import { DONE, FAILED, GO, OP, OP_FRAME, READY, OP_RESTORE, OP_SNAPSHOT, OP_STOP, type FrameChanges, type FrameCommands, type PoseWorkerInit } from './protocol.ts';
+import {
+  DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
+  type FrameChanges, type FrameCommands, type PoseWorkerHello, type PoseWorkerInit,
+} from './protocol.ts';
 import { characterState, type CharacterState } from './shared-state.ts';
 
 /** What the host needs besides its init message. */
@@ -28,9 +31,12 @@ export class PoseHost {
   private readonly chorIds: (readonly string[])[];
   private readonly paramNames: (readonly string[])[];
   private readonly heard: [number, { type: string; data?: unknown }][] = [];
+  private readonly generation: number;
 
-  constructor(init: PoseWorkerInit, env: PoseHostEnv) {
+  /** `emit` posts to the pool (checkpoints). */
+  constructor(init: PoseWorkerInit, env: PoseHostEnv, private readonly emit: (message: PoseWorkerHello) => void) {
     this.world = createWorld(init.scene, { registry: env.registry, clips: env.clips, ...(init.poseKernel !== undefined ? { poseKernel: init.poseKernel } : {}) });
+    if (init.restore !== undefined) this.world.restore(init.restore);
     const ids = init.scene.characters.map((c) => c.id);
     this.states = this.world.characters.map((c) => {
       const k = ids.indexOf(c.id);
@@ -46,6 +52,8 @@ export class PoseHost {
     this.bypassed = this.chorIds.map((ids) => new Uint8Array(ids.length));
     this.world.characters.forEach((c, i) => c.coordinator.subscribe((m) => { this.heard.push([i, m]); }));
     for (let i = 0; i < this.states.length; i++) this.writeBack(i);
+    this.generation = init.generation ?? 0;
+    if (Atomics.load(this.control, this.base + GENERATION) !== this.generation) return; // already given up on
     Atomics.store(this.control, this.base + READY, 1);
     Atomics.notify(this.control, this.base + READY);
   }
@@ -63,6 +71,7 @@ export class PoseHost {
     let seen = Atomics.load(ctrl, b + DONE);
     for (;;) {
       Atomics.wait(ctrl, b + GO, seen);
+      if (Atomics.load(ctrl, b + GENERATION) !== this.generation) return; // replaced by a restart
       seen = Atomics.load(ctrl, b + GO);
       const op = Atomics.load(ctrl, b + OP);
       let stop = false;
@@ -71,11 +80,13 @@ export class PoseHost {
         if (op === OP_FRAME) this.frame();
         else if (op === OP_SNAPSHOT) this.reply.write(this.world.snapshot());
         else if (op === OP_RESTORE) this.restore();
+        else if (op === OP_CHECKPOINT) this.emit({ kind: 'checkpoint', frame: this.world.frame, snapshot: this.world.snapshot() });
         else if (op === OP_STOP) stop = true;
       } catch (e) {
         this.reply.write({ error: e instanceof Error ? `${e.message}\n${e.stack ?? ''}` : String(e) });
         Atomics.store(ctrl, b + FAILED, 1);
       }
+      if (Atomics.load(ctrl, b + GENERATION) !== this.generation) return; // replaced by a restart meanwhile
       Atomics.store(ctrl, b + DONE, seen);
       Atomics.notify(ctrl, b + DONE);
       if (stop) return;

@@ -20,7 +20,7 @@ export function startPoseWorker(port: WorkerPort): void {
     const init = data as PoseWorkerInit;
     if (init.kind !== 'init') return;
     loadPoseEnv().then((env) => {
-      const host = new PoseHost(init, env);
+      const host = new PoseHost(init, env, (m) => port.post(m));
       port.post({ kind: 'ready', changes: host.initialChanges() });
       // leave the message handler first, so the ready message goes out before the loop blocks
       setTimeout(() => { host.loop(); port.close(); }, 0);

@@ -7,13 +7,14 @@
  * channels (channel.ts); start-up goes by postMessage.
  */
 import type { WorldSceneDef } from '../../core/scene/index.ts';
+import type { WorldSnapshot } from '../../core/world/index.ts';
 import type { CharacterShape } from './shared-state.ts';
 
-export const GO = 0, DONE = 1, OP = 2, FAILED = 3, READY = 4;
+export const GO = 0, DONE = 1, OP = 2, FAILED = 3, READY = 4, GENERATION = 5;
 /** Int32 words per worker in the control array. */
-export const CONTROL_WORDS = 5;
+export const CONTROL_WORDS = 6;
 
-export const OP_FRAME = 1, OP_SNAPSHOT = 2, OP_RESTORE = 3, OP_STOP = 4;
+export const OP_FRAME = 1, OP_SNAPSHOT = 2, OP_RESTORE = 3, OP_STOP = 4, OP_CHECKPOINT = 5;
 
 /** Bytes of each worker's command and reply channels. */
 export const CHANNEL_BYTES = 1 << 20;
@@ -38,10 +39,21 @@ export interface PoseWorkerInit {
   readonly shapes: readonly CharacterShape[];
   readonly command: ChannelPlace;
   readonly reply: ChannelPlace;
+  /** A checkpoint to restore before it says READY (a restarted worker). */
+  readonly restore?: WorldSnapshot;
+  /** Which start of this worker it is (the GENERATION word it owns). */
+  readonly generation?: number;
 }
 
-/** What a pose worker posts back once (ready or failed). */
-export type PoseWorkerHello = { readonly kind: 'ready'; readonly changes: FrameChanges } | { readonly kind: 'failed'; readonly message: string };
+/**
+ * What a pose worker posts: once, ready or failed; then a checkpoint after each
+ * OP_CHECKPOINT (a structured clone of its world's snapshot, taken between frames, which the
+ * pool keeps in case the worker is lost).
+ */
+export type PoseWorkerHello =
+  | { readonly kind: 'ready'; readonly changes: FrameChanges }
+  | { readonly kind: 'failed'; readonly message: string }
+  | { readonly kind: 'checkpoint'; readonly frame: number; readonly snapshot: WorldSnapshot };
 
 /** One command for one character's coordinator (c: its index in the worker). */
 export type PoseCommand =

@@ -29,8 +29,8 @@ export interface SplitWorldOptions {
   readonly timeoutMs?: number;
   /**
    * Frames between checkpoints of the workers' state, which bound the input log a restart
-   * replays (default 600; 0: none, a restart replays from frame 0). A checkpoint costs about
-   * a snapshot: tens of kilobytes and about a millisecond per character.
+   * replays (default 600; 0: none, a restart replays from frame 0). Each worker takes its
+   * snapshot and posts a structured clone of it (docs/performance.md gives the cost).
    */
   readonly checkpointEvery?: number;
   /** Told when a lost pose worker has been brought back. */
@@ -49,6 +49,8 @@ export interface SplitWorld extends World {
   readonly stageMs: Float64Array;
   /** Pose workers lost and brought back so far. */
   readonly recoveries: number;
+  /** Asks every worker for a checkpoint now (one is taken every `checkpointEvery` frames anyway). */
+  checkpoint(): void;
 }
 
 /** Builds a split world; resolves once every worker is ready. */
@@ -190,6 +192,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
       replies.forEach((r, w) => apply(w, r));
     },
     get recoveries() { return pool.recoveries; },
+    checkpoint: () => pool.checkpoint(),
     dispose() {
       pool.dispose();
       navigation?.dispose();

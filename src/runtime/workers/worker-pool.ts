@@ -2,16 +2,18 @@
  * The pose worker pool: starts the workers, hands operations over through the control words
  * and waits for them (Atomics, never spinning), and brings a lost worker back. A worker is
  * lost when it exits or does not finish an operation within the timeout; it is then
- * restarted from its init message, restored from the pool's last checkpoint of its
- * characters (or from its start, frame 0) and replayed through the frames since with the
- * same inputs, logged here (its commands and the roots it was given), which gives the same
- * state bit for bit. All of it runs synchronously, so the world's step goes on as if nothing
- * happened. Checkpoints (every `checkpointEvery` frames) bound the log.
+ * restarted from its init message with the pool's last checkpoint of its characters (or
+ * from its start, frame 0) and replayed through the frames since with the same inputs,
+ * logged here (its commands and the roots it was given), which gives the same state bit for
+ * bit. All of it runs synchronously, so the world's step goes on as if nothing happened.
+ * Checkpoints (every `checkpointEvery` frames) bound the log: each worker posts a structured
+ * clone of its snapshot, which arrives when this thread next runs its event loop; only then
+ * is the log cut back to the frames after it.
  */
 import type { WorldSnapshot } from '../../core/world/index.ts';
 import { ByteChannel } from './channel.ts';
 import {
-  CONTROL_WORDS, DONE, FAILED, GO, OP, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
+  CONTROL_WORDS, DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
   type FrameChanges, type PoseCommand, type PoseWorkerHello, type PoseWorkerInit,
 } from './protocol.ts';
 import type { CharacterState } from './shared-state.ts';
@@ -56,6 +58,13 @@ export interface PoolOptions {
   readonly onRecover?: (worker: number, why: string) => void;
 }
 
+/** Keeps a worker's checkpoint and cuts its log back to the frames after it. */
+function keepCheckpoint(m: PoolMember, frame: number, snapshot: WorldSnapshot): void {
+  if (m.checkpoint !== null && m.checkpoint.frame >= frame) return;
+  m.checkpoint = snapshot;
+  m.log = m.log.filter((e) => e.frame >= frame);
+}
+
 /** The pool. */
 export class PoseWorkerPool {
   /** Workers brought back so far. */
@@ -81,9 +90,10 @@ export class PoseWorkerPool {
         handle.onMessage((data) => {
           const hello = data as PoseWorkerHello;
           if (hello.kind === 'ready') resolve(hello.changes);
-          else reject(new Error(`[workers] pose worker ${w} failed to start: ${hello.message}`));
+          else if (hello.kind === 'failed') reject(new Error(`[workers] pose worker ${w} failed to start: ${hello.message}`));
+          else if (member.handle === handle) keepCheckpoint(member, hello.frame, hello.snapshot);
         });
-        handle.onExit((why) => { member.exited = why; reject(new Error(`[workers] pose worker ${w} stopped: ${why}`)); });
+        handle.onExit((why) => { if (member.handle === handle) member.exited = why; reject(new Error(`[workers] pose worker ${w} stopped: ${why}`)); });
       });
       handle.post(init);
       return started;
@@ -124,9 +134,12 @@ export class PoseWorkerPool {
   /** Takes a checkpoint if `frame` (frames done) is due. */
   maybeCheckpoint(frame: number): void {
     const every = this.options.checkpointEvery;
-    if (every <= 0 || frame % every !== 0) return;
-    const parts = this.snapshot();
-    this.members.forEach((m, w) => { m.checkpoint = parts[w]; m.log = []; });
+    if (every > 0 && frame % every === 0) this.checkpoint();
+  }
+
+  /** Asks every worker for a checkpoint now (they post it; see keepCheckpoint). */
+  checkpoint(): void {
+    this.runAll(OP_CHECKPOINT, () => undefined);
   }
 
   /** Tells every worker to stop, and terminates them. */
@@ -205,14 +218,20 @@ export class PoseWorkerPool {
    */
   private recover(w: number, why: string): unknown {
     const m = this.members[w], b = w * CONTROL_WORDS, ctrl = this.ctrl;
+    // A new generation first: a worker given up on that is still running stops on seeing it.
+    const generation = Atomics.add(ctrl, b + GENERATION, 1) + 1;
+    Atomics.notify(ctrl, b + GO);
     m.handle.terminate();
-    for (let q = 0; q < CONTROL_WORDS; q++) Atomics.store(ctrl, b + q, 0);
+    for (let q = 0; q < CONTROL_WORDS; q++) if (q !== GENERATION) Atomics.store(ctrl, b + q, 0);
     const handle = this.options.spawn();
     m.handle = handle;
     m.exited = null;
-    handle.onMessage(() => {});
-    handle.onExit((reason) => { m.exited = reason; });
-    handle.post(m.init);
+    handle.onMessage((data) => {
+      const msg = data as PoseWorkerHello;
+      if (msg.kind === 'checkpoint' && m.handle === handle) keepCheckpoint(m, msg.frame, msg.snapshot);
+    });
+    handle.onExit((reason) => { if (m.handle === handle) m.exited = reason; });
+    handle.post({ ...m.init, generation, ...(m.checkpoint === null ? {} : { restore: m.checkpoint }) });
     const deadline = Date.now() + Math.max(this.options.timeoutMs, 30_000);
     while (Atomics.load(ctrl, b + READY) !== 1) {
       const left = deadline - Date.now();
@@ -224,7 +243,6 @@ export class PoseWorkerPool {
       if (!this.await(w)) throw new Error(`[workers] pose worker ${w} was restarted and does not answer`);
       return this.read(w);
     };
-    if (m.checkpoint !== null) step(OP_RESTORE, m.checkpoint);
     let last: unknown;
     for (const e of m.log) {
       this.writeRoots(w, e.roots);

@@ -25,7 +25,7 @@ function load(file: string) {
 }
 const hex = (h: number) => h.toString(16).padStart(8, '0');
 async function split(scene: Parameters<typeof worldSceneOf>[0], workers: number, spawn = spawnNodePoseWorker): Promise<SplitWorld> {
-  const w = await createSplitWorld(worldSceneOf(scene), env.simulation, { workers, spawn, timeoutMs: 5000 });
+  const w = await createSplitWorld(worldSceneOf(scene), env.simulation, { workers, spawn });
   open.push(w);
   return w;
 }
