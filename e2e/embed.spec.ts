@@ -44,7 +44,7 @@ test.describe('embedding examples', () => {
     await page.evaluate(() => window.__adapt!.step(60));
     expect(await hex(page)).toBe(nodeHash(60));
     const live = await page.evaluate(() => (window as unknown as { __example: { world(): { resources(): unknown } } }).__example.world().resources());
-    expect(live).toMatchObject({ workers: 3 });
+    expect(live).toMatchObject({ workers: 4 }); // the simulation worker, two pose workers, a spare
     expect((live as { gpu: { geometries: number } }).gpu.geometries).toBeGreaterThan(0);
     await expect.poll(() => page.workers().length).toBeGreaterThanOrEqual(1);
     await page.getByRole('button', { name: 'Remove' }).click();

@@ -1,5 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
+import type { EmbeddedTestHook } from '../src/runtime/embed/test-hook.ts';
 import { encodeSceneLink } from '../src/runtime/links/index.ts';
 
 /**
@@ -105,5 +106,22 @@ test('without cross-origin isolation the page falls back to one thread and says 
   expect(await isolated.evaluate(() => window.__adapt!.mode?.())).toBe('shared');
   await isolated.evaluate(() => window.__adapt!.step(120));
   expect(await hex(page)).toBe(await hex(isolated));
+  expect(errors).toEqual([]);
+});
+
+test('a pose worker that dies in the browser is restarted, and the hash is still golden', async ({ page }) => {
+  test.setTimeout(180_000);
+  const errors = await open(page, 'workers=2&workerTimeout=3000');
+  await page.evaluate(() => window.__adapt!.ready);
+  const diagnostics: string[] = [];
+  await page.evaluate(() => { (window as unknown as { __diags: string[] }).__diags = []; (window.__adapt as EmbeddedTestHook).world()?.on('diagnostic', (n) => (window as unknown as { __diags: string[] }).__diags.push(n.diagnostic.code)); });
+  for (let f = 0; f < 300; f += 100) await page.evaluate(() => window.__adapt!.step(100));
+  // a pose worker blocks in Atomics.wait, so nothing can run in it from outside: the
+  // simulation worker terminates it (fault injection), as a crash would, without telling the pool
+  expect(await page.evaluate(() => (window.__adapt as EmbeddedTestHook).world()?.killPoseWorker(1))).toBe(true);
+  for (let f = 300; f < GOLDEN.frames; f += 100) await page.evaluate(() => window.__adapt!.step(100));
+  expect(await hex(page)).toBe(GOLDEN.hash);
+  diagnostics.push(...await page.evaluate(() => (window as unknown as { __diags: string[] }).__diags));
+  expect(diagnostics).toEqual(['runtime/worker-restarted']);
   expect(errors).toEqual([]);
 });

@@ -39,6 +39,8 @@ export const DIAGNOSTIC_CATALOGUE = {
   'scene/unknown-reference': { severity: 'error', title: 'A scene entry names a character, tree or event the scene does not define' },
   'scene/duplicate-id': { severity: 'error', title: 'Two characters or character types share an id' },
   'scene/unknown-type': { severity: 'error', title: 'A character names a character type that does not exist' },
+  // the runtime (src/runtime)
+  'runtime/worker-restarted': { severity: 'warning', title: 'A pose worker was lost and restarted; its characters were restored from a checkpoint and replayed' },
   // share links and scene URLs (src/runtime/links)
   'link/format': { severity: 'error', title: 'The link is not a scene link of a known format version' },
   'link/encoding': { severity: 'error', title: 'The link text is not valid unpadded base64url' },

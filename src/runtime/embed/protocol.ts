@@ -18,7 +18,9 @@ export type SimRequest =
   | { readonly kind: 'bodyStart'; readonly character: string; readonly capability: string; readonly args?: BodyArgs }
   | { readonly kind: 'bodyStop'; readonly character: string; readonly capability: string }
   | { readonly kind: 'bodyState'; readonly character: string; readonly capability: string }
-  | { readonly kind: 'actorStart'; readonly character: string; readonly capability: string; readonly args?: BodyArgs };
+  | { readonly kind: 'actorStart'; readonly character: string; readonly capability: string; readonly args?: BodyArgs }
+  /** Fault injection for tests: pose worker `worker` stops answering and closes, as a crash would. */
+  | { readonly kind: 'killPoseWorker'; readonly worker: number };
 
 /** What each request answers. */
 export interface SimAnswers {
@@ -30,6 +32,7 @@ export interface SimAnswers {
   bodyStop: { diagnostics: Diagnostic[] };
   bodyState: { state: BodyState };
   actorStart: { task: number; diagnostics: Diagnostic[] };
+  killPoseWorker: { killed: boolean };
 }
 
 /** Something that happened in the simulation, for `world.on(...)` listeners. */

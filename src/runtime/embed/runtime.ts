@@ -32,6 +32,8 @@ export interface WorldOptions {
   readonly workers?: number;
   /** Start playing at once (default false). */
   readonly autoplay?: boolean;
+  /** How long a pose worker may take over a frame before it counts as lost and is restarted (default 20 s). */
+  readonly workerTimeoutMs?: number;
 }
 
 /** What `on` listens to. */
@@ -73,6 +75,8 @@ export interface AdaptWorld {
   /** Sends a message to message triggers. */
   message(name: string, data?: TreeArgs): Promise<void>;
   poseHash(): Promise<number>;
+  /** Fault injection for tests: kills pose worker w as a crash would (false in one thread). */
+  killPoseWorker(w: number): Promise<boolean>;
   /** Listens to notices of one kind; returns the unsubscribe. */
   on<K extends WorldEventName>(name: K, handler: (notice: Extract<SimNotice, { kind: K }>) => void): () => void;
   /** What it holds now (a test checks dispose frees it all). */
@@ -126,7 +130,7 @@ export async function createWorld(options: WorldOptions): Promise<AdaptWorld> {
   };
 
   const transport: Transport = mode === 'main' ? mainTransport(new SimHost(createSceneSimulation(doc, v.library, env.simulation), render), dispatch)
-    : await workerTransport(options.scene, wanted, render, joints, dispatch);
+    : await workerTransport(options.scene, wanted, render, joints, dispatch, options.workerTimeoutMs);
   const view: SceneView | undefined = options.canvas ? createSceneView(options.canvas, doc, render) : undefined;
   let playing = false, raf = 0, disposed = false;
   const drawWaiters: (() => void)[] = [];
@@ -174,6 +178,7 @@ export async function createWorld(options: WorldOptions): Promise<AdaptWorld> {
     },
     async message(name, data) { await transport.request({ kind: 'message', name, ...(data ? { data } : {}) }); },
     async poseHash() { return (await transport.request({ kind: 'hash' })).hash; },
+    async killPoseWorker(w) { return (await transport.request({ kind: 'killPoseWorker', worker: w })).killed; },
     on(name, handler) {
       let set = listeners.get(name);
       if (set === undefined) { set = new Set(); listeners.set(name, set); }
@@ -240,7 +245,7 @@ function mainTransport(host: SimHost, dispatch: (n: readonly SimNotice[]) => voi
   };
 }
 
-async function workerTransport(doc: unknown, workers: number, render: RenderBuffer, joints: readonly number[], dispatch: (n: readonly SimNotice[]) => void): Promise<Transport> {
+async function workerTransport(doc: unknown, workers: number, render: RenderBuffer, joints: readonly number[], dispatch: (n: readonly SimNotice[]) => void, workerTimeoutMs?: number): Promise<Transport> {
   const worker = new Worker(new URL('./sim-worker.browser.ts', import.meta.url), { type: 'module' });
   const pending = new Map<number, { resolve: (v: never) => void; reject: (e: Error) => void }>();
   let nextId = 1;
@@ -259,7 +264,7 @@ async function workerTransport(doc: unknown, workers: number, render: RenderBuff
       }
     };
     worker.onerror = (e) => reject(new Error(`[runtime] the simulation worker failed: ${e.message}`));
-    post({ kind: 'init', doc, workers, render: render.buffer as SharedArrayBuffer, joints });
+    post({ kind: 'init', doc, workers, render: render.buffer as SharedArrayBuffer, joints, ...(workerTimeoutMs !== undefined ? { workerTimeoutMs } : {}) });
   });
   return {
     workers: 1 + poseWorkers,

@@ -3,7 +3,8 @@
  * (`?scene=<url>`) or, without either, the plaza example; shows why a scene is refused (each
  * diagnostic at its JSON path) and runs nothing then; asks before a scene that names assets
  * on another origin; makes a share link of what it runs. `?workers=K` picks the pose workers
- * (0: one thread); `?test` installs `window.__adapt` and does not play.
+ * (0: one thread), `?workerTimeout=ms` how long a frame may take before a pose worker is
+ * restarted; `?test` installs `window.__adapt` and does not play.
  */
 import { jsonPath } from '../../core/diagnostics/index.ts';
 import { confirmRemoteAssets, decodeSceneLink, fetchSceneText, sceneLinkUrl, sceneSourceFromLocation, type LinkResult } from '../links/index.ts';
@@ -55,7 +56,8 @@ async function start(): Promise<AdaptWorld> {
   const consent = await confirmRemoteAssets(assetUrls(value), location.href, ask);
   if (!consent.allowed) throw new Error(`Not run: ${consent.diagnostics.map((d) => d.message).join(' ') || 'the scene names assets that were not allowed.'}`);
   const workers = params.has('workers') ? Number(params.get('workers')) : 2;
-  const world = await createWorld({ scene: value, canvas: el<HTMLCanvasElement>('#viewer'), workers, autoplay: !isTestMode(location.search) });
+  const timeout = params.get('workerTimeout');
+  const world = await createWorld({ scene: value, canvas: el<HTMLCanvasElement>('#viewer'), workers, autoplay: !isTestMode(location.search), ...(timeout !== null ? { workerTimeoutMs: Number(timeout) } : {}) });
   el('#title').textContent = world.scene.title ?? 'Scene';
   el('#description').textContent = world.scene.description ?? '';
   status.textContent = `${world.scene.characters.length} characters · ${world.modeReason}`;

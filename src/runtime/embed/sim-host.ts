@@ -15,7 +15,8 @@ export class SimHost {
   private readonly tasks: { character: string; handle: TaskHandle; reported: boolean }[] = [];
   private notices: SimNotice[] = [];
 
-  constructor(readonly sim: SceneSimulation, private readonly render: RenderBuffer) {
+  /** `kill` terminates a pose worker for fault-injection tests (absent in one thread). */
+  constructor(readonly sim: SceneSimulation, private readonly render: RenderBuffer, private readonly kill?: (worker: number) => boolean) {
     render.reset();
     render.write(sim.frame, sim.world.characters);
   }
@@ -32,6 +33,7 @@ export class SimHost {
       case 'bodyStart': this.character(r.character); return { diagnostics: sim.bodyStart(r.character, r.capability, r.args ?? {}) } as SimAnswers[K];
       case 'bodyStop': this.character(r.character); return { diagnostics: sim.bodyStop(r.character, r.capability) } as SimAnswers[K];
       case 'bodyState': return { state: this.character(r.character).body.state(r.capability) } as SimAnswers[K];
+      case 'killPoseWorker': return { killed: this.kill?.(r.worker) ?? false } as SimAnswers[K];
       case 'actorStart': {
         this.character(r.character);
         const handle = sim.actorStart(r.character, r.capability, r.args ?? {});

@@ -14,7 +14,7 @@ import { spawnBrowserPoseWorker } from './spawn-browser.ts';
 
 /** Messages the page sends. */
 export type SimWorkerInput =
-  | { readonly kind: 'init'; readonly doc: unknown; readonly workers: number; readonly render: SharedArrayBuffer; readonly joints: readonly number[] }
+  | { readonly kind: 'init'; readonly doc: unknown; readonly workers: number; readonly render: SharedArrayBuffer; readonly joints: readonly number[]; readonly workerTimeoutMs?: number }
   | { readonly kind: 'request'; readonly id: number; readonly request: SimRequest }
   | { readonly kind: 'play' } | { readonly kind: 'pause' } | { readonly kind: 'dispose' };
 
@@ -42,9 +42,12 @@ scope.onmessage = (e) => {
         const env = await loadStandardEnv();
         const v = validateSceneDocument(m.doc, env.validation);
         if (!v.ok) throw new Error(`invalid scene: ${v.diagnostics[0].code}: ${v.diagnostics[0].message}`);
-        const world = await createSplitWorld(worldSceneOf(v.scene), env.simulation, { workers: m.workers, spawn: spawnBrowserPoseWorker });
-        host = new SimHost(createSceneSimulation(v.scene, v.library, env.simulation, world), new RenderBuffer(m.render, m.joints));
-        scope.postMessage({ kind: 'ready', workers: world.workers, poseKernel: world.poseKernel });
+        const world = await createSplitWorld(worldSceneOf(v.scene), env.simulation, {
+          workers: m.workers, spawn: spawnBrowserPoseWorker, ...(m.workerTimeoutMs !== undefined ? { timeoutMs: m.workerTimeoutMs } : {}),
+          onRecover: (w, why) => scope.postMessage({ kind: 'notices', notices: [{ kind: 'diagnostic', diagnostic: { code: 'runtime/worker-restarted', severity: 'warning', path: ['workers', w], message: `pose worker ${w} was lost (${why}) and restarted; its characters were restored` } }] }),
+        });
+        host = new SimHost(createSceneSimulation(v.scene, v.library, env.simulation, world), new RenderBuffer(m.render, m.joints), (w) => world.killWorker(w));
+        scope.postMessage({ kind: 'ready', workers: world.threads, poseKernel: world.poseKernel });
       } catch (err) {
         scope.postMessage({ kind: 'failed', message: err instanceof Error ? err.message : String(err) });
       }

@@ -10,7 +10,7 @@ import type { PoseNodeRegistry } from '../../core/coordinator/index.ts';
 import { createWorld, type World, type WorldSnapshot } from '../../core/world/index.ts';
 import { ByteChannel } from './channel.ts';
 import {
-  DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
+  DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_CRASH, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
   type FrameChanges, type FrameCommands, type PoseWorkerHello, type PoseWorkerInit,
 } from './protocol.ts';
 import { characterState, type CharacterState } from './shared-state.ts';
@@ -74,6 +74,7 @@ export class PoseHost {
       if (Atomics.load(ctrl, b + GENERATION) !== this.generation) return; // replaced by a restart
       seen = Atomics.load(ctrl, b + GO);
       const op = Atomics.load(ctrl, b + OP);
+      if (op === OP_CRASH) return; // fault injection: gone without a word
       let stop = false;
       try {
         Atomics.store(ctrl, b + FAILED, 0);

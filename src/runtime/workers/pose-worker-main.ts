@@ -5,7 +5,8 @@
  */
 import { loadPoseEnv } from '../scene/standard-env.ts';
 import { PoseHost } from './pose-host.ts';
-import type { PoseWorkerHello, PoseWorkerInit } from './protocol.ts';
+import { ByteChannel } from './channel.ts';
+import { SPARE_GO, SPARE_READY, type PoseSpareInit, type PoseWorkerHello, type PoseWorkerInit, type SpareActivation } from './protocol.ts';
 
 /** The two things a worker does with its port. */
 export interface WorkerPort {
@@ -14,9 +15,10 @@ export interface WorkerPort {
   close(): void;
 }
 
-/** Runs a pose worker on `port`. */
+/** Runs a pose worker on `port`: a member (an init message) or a spare (a spare message). */
 export function startPoseWorker(port: WorkerPort): void {
   port.onMessage((data) => {
+    if ((data as PoseSpareInit).kind === 'spare') { startSpare(data as PoseSpareInit, port); return; }
     const init = data as PoseWorkerInit;
     if (init.kind !== 'init') return;
     loadPoseEnv().then((env) => {
@@ -26,4 +28,27 @@ export function startPoseWorker(port: WorkerPort): void {
       setTimeout(() => { host.loop(); port.close(); }, 0);
     }).catch((e: unknown) => port.post({ kind: 'failed', message: e instanceof Error ? e.message : String(e) }));
   });
+}
+
+/** A spare: loads the environment, says SPARE_READY, blocks until activated, then runs as that member. */
+function startSpare(spare: PoseSpareInit, port: WorkerPort): void {
+  loadPoseEnv().then((env) => {
+    const ctrl = new Int32Array(spare.control), b = spare.spareBase;
+    const go = Atomics.load(ctrl, b + SPARE_GO); // activated when it moves on from this
+    Atomics.store(ctrl, b + SPARE_READY, 1);
+    Atomics.notify(ctrl, b + SPARE_READY);
+    setTimeout(() => {
+      while (Atomics.load(ctrl, b + SPARE_GO) === go) Atomics.wait(ctrl, b + SPARE_GO, go);
+      const a = new ByteChannel(spare.activation.buffer, spare.activation.offset, spare.activation.bytes).read() as SpareActivation;
+      const m = spare.members[a.member];
+      const init: PoseWorkerInit = {
+        kind: 'init', scene: a.scene, control: spare.control, controlBase: a.controlBase, state: spare.state, offsets: a.offsets, shapes: a.shapes,
+        command: m.command, reply: m.reply, generation: a.generation, ...(a.restore !== undefined ? { restore: a.restore } : {}),
+        ...(spare.poseKernel !== undefined ? { poseKernel: spare.poseKernel } : {}),
+      };
+      const host = new PoseHost(init, env, (msg) => port.post(msg));
+      host.loop();
+      port.close();
+    }, 0);
+  }).catch((e: unknown) => port.post({ kind: 'failed', message: e instanceof Error ? e.message : String(e) }));
 }

@@ -14,7 +14,8 @@ export const GO = 0, DONE = 1, OP = 2, FAILED = 3, READY = 4, GENERATION = 5;
 /** Int32 words per worker in the control array. */
 export const CONTROL_WORDS = 6;
 
-export const OP_FRAME = 1, OP_SNAPSHOT = 2, OP_RESTORE = 3, OP_STOP = 4, OP_CHECKPOINT = 5;
+/** OP_CRASH is fault injection for tests: the worker leaves its loop without answering and closes, as a crash would. */
+export const OP_FRAME = 1, OP_SNAPSHOT = 2, OP_RESTORE = 3, OP_STOP = 4, OP_CHECKPOINT = 5, OP_CRASH = 6;
 
 /** Bytes of each worker's command and reply channels. */
 export const CHANNEL_BYTES = 1 << 20;
@@ -43,6 +44,38 @@ export interface PoseWorkerInit {
   readonly restore?: WorldSnapshot;
   /** Which start of this worker it is (the GENERATION word it owns). */
   readonly generation?: number;
+}
+
+/** The spare's two words, after every member's: [0] READY (1: loaded, waiting), [1] GO (bumped to activate it). */
+export const SPARE_READY = 0, SPARE_GO = 1, SPARE_WORDS = 2;
+
+/**
+ * A spare pose worker (started with the pool, and again after each use): it loads the pose
+ * environment, says SPARE_READY and blocks; a restart activates it through shared memory
+ * alone, so it works where a blocked thread cannot start a new worker (a browser's
+ * simulation worker waits in Atomics.wait, and nested workers start through its event loop).
+ */
+export interface PoseSpareInit {
+  readonly kind: 'spare';
+  readonly control: SharedArrayBuffer;
+  readonly spareBase: number;
+  readonly state: SharedArrayBuffer;
+  /** Where the activation is written. */
+  readonly activation: ChannelPlace;
+  /** Each member's command and reply channels. */
+  readonly members: readonly { readonly command: ChannelPlace; readonly reply: ChannelPlace }[];
+  readonly poseKernel?: 'wasm' | 'js';
+}
+
+/** What activates a spare as member `member` (written as JSON into its activation channel). */
+export interface SpareActivation {
+  readonly member: number;
+  readonly generation: number;
+  readonly controlBase: number;
+  readonly scene: WorldSceneDef;
+  readonly offsets: readonly number[];
+  readonly shapes: readonly CharacterShape[];
+  readonly restore?: WorldSnapshot;
 }
 
 /**

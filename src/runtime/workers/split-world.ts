@@ -17,7 +17,7 @@ import { createPoseHasher, hashWorldCharacters, rngForStream, type World, type W
 import type { Diagnostic } from '../../core/diagnostics/index.ts';
 import type { StepClock } from '../../core/coordinator/index.ts';
 import { CoordinatorMirror } from './coordinator-mirror.ts';
-import { CHANNEL_BYTES, CONTROL_WORDS, SNAPSHOT_BYTES_PER_CHARACTER, type FrameChanges, type PoseWorkerInit } from './protocol.ts';
+import { CHANNEL_BYTES, CONTROL_WORDS, SNAPSHOT_BYTES_PER_CHARACTER, SPARE_WORDS, type FrameChanges, type PoseWorkerInit } from './protocol.ts';
 import { PoseWorkerPool, type SpawnPoseWorker } from './worker-pool.ts';
 import { characterState, layoutStates, type CharacterShape, type CharacterState } from './shared-state.ts';
 
@@ -40,6 +40,8 @@ export interface SplitWorldOptions {
 /** The world with its pool. */
 export interface SplitWorld extends World {
   readonly workers: number;
+  /** Worker threads it runs: the pose workers and the spare a restart takes over. */
+  readonly threads: number;
   /** Which characters each worker runs (indices into `characters`). */
   readonly assignment: readonly (readonly number[])[];
   /**
@@ -51,6 +53,8 @@ export interface SplitWorld extends World {
   readonly recoveries: number;
   /** Asks every worker for a checkpoint now (one is taken every `checkpointEvery` frames anyway). */
   checkpoint(): void;
+  /** Fault injection for tests: worker w leaves its loop without answering and closes, as a crash would. */
+  killWorker(w: number): boolean;
 }
 
 /** Builds a split world; resolves once every worker is ready. */
@@ -71,7 +75,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   const shapes: CharacterShape[] = bound.map((b) => ({ joints: b.skeleton.parents.length, params: b.plan.params.names.length, morphs: b.morphs.length }));
   const layout = layoutStates(shapes);
   const stateBuffer = new SharedArrayBuffer(layout.bytes);
-  const control = new SharedArrayBuffer(4 * CONTROL_WORDS * k);
+  const control = new SharedArrayBuffer(4 * (CONTROL_WORDS * k + SPARE_WORDS));
   const assignment = Array.from({ length: k }, (_, w) => {
     const from = Math.floor((w * sorted.length) / k), to = Math.floor(((w + 1) * sorted.length) / k);
     return Array.from({ length: to - from }, (_, i) => from + i);
@@ -125,7 +129,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   for (const m of mirrors) m.absorb();
 
   const world: SplitWorld = {
-    workers: k, assignment, stageMs,
+    workers: k, threads: k + 1, assignment, stageMs,
     get frame() { return frame; },
     get time() { return frame / rate; },
     rate, characters, navigation,
@@ -193,6 +197,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
     },
     get recoveries() { return pool.recoveries; },
     checkpoint: () => pool.checkpoint(),
+    killWorker: (w) => { if (pools[w] === undefined) return false; pool.crash(w); return true; },
     dispose() {
       pool.dispose();
       navigation?.dispose();

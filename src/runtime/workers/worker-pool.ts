@@ -13,14 +13,15 @@
 import type { WorldSnapshot } from '../../core/world/index.ts';
 import { ByteChannel } from './channel.ts';
 import {
-  CONTROL_WORDS, DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
-  type FrameChanges, type PoseCommand, type PoseWorkerHello, type PoseWorkerInit,
+  CONTROL_WORDS, DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_CRASH, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
+  CHANNEL_BYTES, SNAPSHOT_BYTES_PER_CHARACTER, SPARE_GO, SPARE_READY,
+  type FrameChanges, type PoseCommand, type PoseSpareInit, type PoseWorkerHello, type PoseWorkerInit, type SpareActivation,
 } from './protocol.ts';
 import type { CharacterState } from './shared-state.ts';
 
 /** A started pose worker, as the pool sees it. */
 export interface PoseWorkerHandle {
-  post(message: PoseWorkerInit): void;
+  post(message: PoseWorkerInit | PoseSpareInit): void;
   onMessage(listener: (data: unknown) => void): void;
   /** Called when the worker errs or exits. */
   onExit(listener: (why: string) => void): void;
@@ -65,15 +66,47 @@ function keepCheckpoint(m: PoolMember, frame: number, snapshot: WorldSnapshot): 
   m.log = m.log.filter((e) => e.frame >= frame);
 }
 
+/** The spare worker and which member it has become (-1: still spare). */
+interface Spare { readonly handle: PoseWorkerHandle; role: number }
+
 /** The pool. */
 export class PoseWorkerPool {
   /** Workers brought back so far. */
   recoveries = 0;
+  private spare: Spare | null = null;
+  private readonly spareInit: PoseSpareInit;
 
   private constructor(
     private readonly ctrl: Int32Array, readonly members: PoolMember[], private readonly states: readonly CharacterState[],
     private readonly options: PoolOptions,
-  ) {}
+  ) {
+    const first = members[0].init;
+    const most = Math.max(...members.map((m) => m.chars.length));
+    const bytes = CHANNEL_BYTES + SNAPSHOT_BYTES_PER_CHARACTER * most;
+    this.spareInit = {
+      kind: 'spare', control: first.control, spareBase: CONTROL_WORDS * members.length, state: first.state,
+      activation: { buffer: new SharedArrayBuffer(bytes), offset: 0, bytes },
+      members: members.map((m) => ({ command: m.init.command, reply: m.init.reply })),
+      ...(first.poseKernel !== undefined ? { poseKernel: first.poseKernel } : {}),
+    };
+    this.startSpare();
+  }
+
+  /** Starts a spare worker; it says SPARE_READY once loaded (see protocol.ts). */
+  private startSpare(): void {
+    // SPARE_GO only ever counts up: a spare waits for it to move on from what it saw when ready
+    Atomics.store(this.ctrl, this.spareInit.spareBase + SPARE_READY, 0);
+    const handle = this.options.spawn();
+    const spare: Spare = { handle, role: -1 };
+    handle.onMessage((data) => {
+      const msg = data as PoseWorkerHello;
+      const m = this.members[spare.role];
+      if (msg.kind === 'checkpoint' && m !== undefined && m.handle === handle) keepCheckpoint(m, msg.frame, msg.snapshot);
+    });
+    handle.onExit((why) => { const m = this.members[spare.role]; if (m !== undefined && m.handle === handle) m.exited = why; });
+    handle.post(this.spareInit);
+    this.spare = spare;
+  }
 
   /** Starts every worker; resolves with the pool and each worker's first statuses. */
   static async start(inits: readonly PoseWorkerInit[], chars: readonly (readonly number[])[], states: readonly CharacterState[], options: PoolOptions): Promise<{ pool: PoseWorkerPool; hellos: FrameChanges[] }> {
@@ -142,13 +175,20 @@ export class PoseWorkerPool {
     this.runAll(OP_CHECKPOINT, () => undefined);
   }
 
-  /** Tells every worker to stop, and terminates them. */
+  /** Fault injection for tests: worker w leaves its loop without answering and closes, as a crash would. */
+  crash(w: number): void {
+    this.issue(w, OP_CRASH, undefined);
+  }
+
+  /** Tells every worker to stop, and terminates them (the spare too). */
   dispose(): void {
     this.members.forEach((m, w) => {
       if (m.exited === null) this.issue(w, OP_STOP, undefined);
       m.exited = 'disposed';
       m.handle.terminate();
     });
+    if (this.spare !== null && this.spare.role < 0) this.spare.handle.terminate();
+    this.spare = null;
   }
 
   /**
@@ -223,15 +263,32 @@ export class PoseWorkerPool {
     Atomics.notify(ctrl, b + GO);
     m.handle.terminate();
     for (let q = 0; q < CONTROL_WORDS; q++) if (q !== GENERATION) Atomics.store(ctrl, b + q, 0);
-    const handle = this.options.spawn();
-    m.handle = handle;
-    m.exited = null;
-    handle.onMessage((data) => {
-      const msg = data as PoseWorkerHello;
-      if (msg.kind === 'checkpoint' && m.handle === handle) keepCheckpoint(m, msg.frame, msg.snapshot);
-    });
-    handle.onExit((reason) => { if (m.handle === handle) m.exited = reason; });
-    handle.post({ ...m.init, generation, ...(m.checkpoint === null ? {} : { restore: m.checkpoint }) });
+    const spare = this.spare, sb = this.spareInit.spareBase;
+    if (spare !== null && Atomics.load(ctrl, sb + SPARE_READY) === 1) {
+      // the spare, loaded and waiting, becomes this member through shared memory alone
+      const activation: SpareActivation = {
+        member: w, generation, controlBase: b, scene: m.init.scene, offsets: m.init.offsets, shapes: m.init.shapes,
+        ...(m.checkpoint !== null ? { restore: m.checkpoint } : {}),
+      };
+      new ByteChannel(this.spareInit.activation.buffer, this.spareInit.activation.offset, this.spareInit.activation.bytes).write(activation);
+      spare.role = w;
+      m.handle = spare.handle;
+      m.exited = null;
+      Atomics.store(ctrl, sb + SPARE_READY, 0);
+      Atomics.add(ctrl, sb + SPARE_GO, 1);
+      Atomics.notify(ctrl, sb + SPARE_GO);
+      this.startSpare(); // the next spare loads while this thread goes on
+    } else {
+      const handle = this.options.spawn();
+      m.handle = handle;
+      m.exited = null;
+      handle.onMessage((data) => {
+        const msg = data as PoseWorkerHello;
+        if (msg.kind === 'checkpoint' && m.handle === handle) keepCheckpoint(m, msg.frame, msg.snapshot);
+      });
+      handle.onExit((reason) => { if (m.handle === handle) m.exited = reason; });
+      handle.post({ ...m.init, generation, ...(m.checkpoint === null ? {} : { restore: m.checkpoint }) });
+    }
     const deadline = Date.now() + Math.max(this.options.timeoutMs, 30_000);
     while (Atomics.load(ctrl, b + READY) !== 1) {
       const left = deadline - Date.now();

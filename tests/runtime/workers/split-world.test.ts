@@ -87,7 +87,7 @@ describe('pose workers', () => {
       sim.step(GOLDEN.frames - 250);
       expect(recovered).toEqual([1]);
       expect(world.recoveries).toBe(1);
-      expect(spawned.length).toBe(3);
+      expect(spawned.length).toBe(4); // two workers and a spare at the start; the spare took over, and a new spare started
       expect(hex(sim.poseHash())).toBe(GOLDEN.hash);
       sim.dispose();
     }, 120_000);
