@@ -149,7 +149,7 @@ export class PoseWorkerPool {
       m.log.push(e);
       return e;
     });
-    return this.runAll(OP_FRAME, (w) => ({ frame, ops: entries[w].ops }), (w) => this.writeRoots(w, entries[w].roots)) as (FrameChanges | undefined)[];
+    return this.runAll(OP_FRAME, (w) => ({ frame, ops: entries[w].ops })) as (FrameChanges | undefined)[];
   }
 
   /** Every worker's snapshot of its characters. */
@@ -193,10 +193,10 @@ export class PoseWorkerPool {
 
   /**
    * Issues `op` to every worker and waits for all; a lost worker is recovered and, unless the
-   * recovery's replay already covered the op (a frame), the op is issued again. `before`
-   * rewrites a worker's inputs after a recovery (the replay used shared memory).
+   * recovery's replay already covered the op (a frame: the log ends with its entry, so the
+   * replay also leaves the frame's roots in shared memory), the op is issued again.
    */
-  private runAll(op: number, command: (w: number) => unknown, before?: (w: number) => void): unknown[] {
+  private runAll(op: number, command: (w: number) => unknown): unknown[] {
     const k = this.members.length;
     const replies: unknown[] = new Array(k);
     const replayed = new Uint8Array(k);
@@ -205,7 +205,6 @@ export class PoseWorkerPool {
         const last = this.recover(w, this.members[w].exited as string);
         if (op === OP_FRAME) { replies[w] = last; replayed[w] = 1; continue; }
       }
-      before?.(w);
       this.issue(w, op, command(w));
     }
     for (let w = 0; w < k; w++) {
@@ -213,7 +212,6 @@ export class PoseWorkerPool {
       if (this.await(w)) { replies[w] = this.read(w); continue; }
       const last = this.recover(w, `no answer within ${this.options.timeoutMs} ms`);
       if (op === OP_FRAME) { replies[w] = last; continue; }
-      before?.(w);
       this.issue(w, op, command(w));
       if (!this.await(w)) throw new Error(`[workers] pose worker ${w} was restarted and still does not answer`);
       replies[w] = this.read(w);
