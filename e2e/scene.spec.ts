@@ -43,6 +43,14 @@ test.describe('scene page', () => {
     await expect(page.locator('#viewer')).toHaveScreenshot('plaza-240.png');
   });
 
+  test('plaza at frame 195: the ball in flight toward cat (screenshot)', async ({ page }) => {
+    const errors = await open(page, 'workers=0');
+    await page.evaluate(() => window.__adapt!.ready);
+    await page.evaluate(() => window.__adapt!.step(195));
+    expect(errors).toEqual([]);
+    await expect(page.locator('#viewer')).toHaveScreenshot('plaza-ball-195.png');
+  });
+
   test('a share link runs the scene it carries', async ({ page }) => {
     const text = readFileSync('public/assets/scenes/conversation.json', 'utf8');
     const errors = await open(page, 'workers=0', `#${encodeSceneLink(text)}`);

@@ -4,23 +4,29 @@
  * writes, even when done) and then publishes f as the newest frame; the renderer copies
  * the newest half out and checks that its sequence did not move meanwhile, else it takes
  * the other half. Neither side ever waits for the other. Per character: the root position
- * and heading, then model-space translations (3 per joint) and rotations (4 per joint).
- * In the one-thread mode the same class runs over an ordinary ArrayBuffer.
+ * and heading, then model-space translations (3 per joint) and rotations (4 per joint);
+ * after the characters, 4 floats per scene object (props, then thrown balls): position and
+ * 1 when it is shown. In the one-thread mode the same class runs over an ordinary ArrayBuffer.
  */
+
+/** Writes the scene objects' 4 floats each at `offset` of `data` (the simulation's props and balls). Allocates: no. */
+export interface ObjectWriter {
+  writeObjects(data: Float32Array, offset: number): void;
+}
 
 /** Int32 words at the start: [0] newest complete frame (-1: none), [1], [2] the halves' sequences. */
 const HEADER_WORDS = 4;
 
-/** Floats per character: root 4, then 7 per joint. */
-export function renderFloats(joints: readonly number[]): number {
-  let n = 0;
+/** Floats of a frame: per character root 4, then 7 per joint; 4 per object. */
+export function renderFloats(joints: readonly number[], objects = 0): number {
+  let n = 4 * objects;
   for (const j of joints) n += 4 + 7 * j;
   return n;
 }
 
-/** Bytes a render buffer for these joint counts takes. */
-export function renderBufferBytes(joints: readonly number[]): number {
-  return 4 * HEADER_WORDS + 2 * 4 * renderFloats(joints);
+/** Bytes a render buffer for these joint counts and objects takes. */
+export function renderBufferBytes(joints: readonly number[], objects = 0): number {
+  return 4 * HEADER_WORDS + 2 * 4 * renderFloats(joints, objects);
 }
 
 /** What a side needs to read or write the buffer. */
@@ -29,13 +35,17 @@ export class RenderBuffer {
   private readonly halves: [Float32Array, Float32Array];
   private readonly offsets: number[];
 
-  constructor(readonly buffer: ArrayBufferLike, readonly joints: readonly number[]) {
-    const n = renderFloats(joints);
+  /** Where the objects start in a frame. */
+  readonly objectsOffset: number;
+
+  constructor(readonly buffer: ArrayBufferLike, readonly joints: readonly number[], readonly objects = 0) {
+    const n = renderFloats(joints, objects);
     this.header = new Int32Array(buffer, 0, HEADER_WORDS);
     this.halves = [new Float32Array(buffer, 4 * HEADER_WORDS, n), new Float32Array(buffer, 4 * HEADER_WORDS + 4 * n, n)];
     this.offsets = [];
     let at = 0;
     for (const j of joints) { this.offsets.push(at); at += 4 + 7 * j; }
+    this.objectsOffset = at;
   }
 
   /** Starts empty (no frame yet). */
@@ -44,7 +54,7 @@ export class RenderBuffer {
   }
 
   /** Writes frame `frame` (the writer's side). Allocates: no. */
-  write(frame: number, characters: readonly { readonly root: { readonly position: ArrayLike<number>; readonly heading: number }; readonly worldT: Float32Array; readonly worldR: Float32Array }[]): void {
+  write(frame: number, characters: readonly { readonly root: { readonly position: ArrayLike<number>; readonly heading: number }; readonly worldT: Float32Array; readonly worldR: Float32Array }[], objects?: ObjectWriter): void {
     const h = frame & 1, data = this.halves[h], seq = 1 + h;
     Atomics.add(this.header, seq, 1); // odd: writing
     for (let i = 0; i < characters.length; i++) {
@@ -53,6 +63,7 @@ export class RenderBuffer {
       data.set(c.worldT, o + 4);
       data.set(c.worldR, o + 4 + 3 * j);
     }
+    if (objects !== undefined && this.objects > 0) objects.writeObjects(data, this.objectsOffset);
     Atomics.add(this.header, seq, 1); // even: complete
     Atomics.store(this.header, 0, frame);
   }

@@ -19,7 +19,7 @@ import { createSceneSimulation, loadStandardEnv, validateSceneDocument, type Sce
 import type { RuntimeMode, SimAnswers, SimNotice, SimRequest } from './protocol.ts';
 import { RenderBuffer, renderBufferBytes } from './render-buffer.ts';
 import { createSceneView, type SceneView } from './scene-view.ts';
-import { SimHost } from './sim-host.ts';
+import { SimHost, sceneObjectCount } from './sim-host.ts';
 import type { SimWorkerInput } from './sim-worker.browser.ts';
 
 /** createWorld's options. */
@@ -116,8 +116,9 @@ export async function createWorld(options: WorldOptions): Promise<AdaptWorld> {
   const mode: RuntimeMode = wanted > 0 && isolated ? 'shared' : 'main';
   const modeReason = mode === 'shared' ? `simulation worker and ${wanted} pose workers, shared memory`
     : wanted === 0 ? 'one thread (workers: 0)' : 'one thread: the page is not cross-origin isolated, so there is no shared memory (see docs/hosting.md)';
-  const bytes = renderBufferBytes(joints);
-  const render = new RenderBuffer(mode === 'shared' ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes), joints);
+  const objects = sceneObjectCount(doc);
+  const bytes = renderBufferBytes(joints, objects);
+  const render = new RenderBuffer(mode === 'shared' ? new SharedArrayBuffer(bytes) : new ArrayBuffer(bytes), joints, objects);
   const listeners = new Map<WorldEventName, Set<(n: SimNotice) => void>>();
   let frame = 0, time = 0;
   const taskWaiters = new Map<string, (n: Extract<SimNotice, { kind: 'task' }>) => void>();
@@ -129,7 +130,7 @@ export async function createWorld(options: WorldOptions): Promise<AdaptWorld> {
     }
   };
 
-  const transport: Transport = mode === 'main' ? mainTransport(new SimHost(createSceneSimulation(doc, v.library, env.simulation), render), dispatch)
+  const transport: Transport = mode === 'main' ? mainTransport(new SimHost(createSceneSimulation(doc, v.library, env.simulation), render, doc.throws), dispatch)
     : await workerTransport(options.scene, wanted, render, joints, dispatch, options.workerTimeoutMs);
   const view: SceneView | undefined = options.canvas ? createSceneView(options.canvas, doc, render) : undefined;
   let playing = false, raf = 0, disposed = false;

@@ -1,6 +1,7 @@
 /**
  * Draws a scene document's characters from the render buffer (one skeleton view each), its
- * environment boxes, smart objects (seats as boxes) and props, from the document's camera.
+ * environment boxes, smart objects (seats as boxes), props and thrown balls, from the
+ * document's camera.
  * `draw` copies the newest complete frame and renders it; it allocates nothing per frame.
  */
 import * as THREE from 'three';
@@ -68,7 +69,18 @@ export function createSceneView(canvas: HTMLCanvasElement, doc: SceneDocument, r
     scene.add(v.object);
     return v;
   });
-  const frame = new Float32Array(renderFloats(render.joints));
+  // scene objects, in the render buffer's order: props (small boxes), then thrown balls
+  const objects: THREE.Mesh[] = [];
+  const objectMesh = (geometry: THREE.BufferGeometry, color: number): void => {
+    const m = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color, roughness: 0.5 }));
+    m.castShadow = true;
+    m.visible = false;
+    scene.add(m);
+    objects.push(m);
+  };
+  for (const p of doc.props) objectMesh(new THREE.BoxGeometry(0.07, 0.14, 0.02), p.kind === 'ball' ? 0xe0533d : 0x2d3340);
+  for (const t of doc.throws) objectMesh(new THREE.SphereGeometry(t.ball.radius, 16, 12), 0xe0533d);
+  const frame = new Float32Array(renderFloats(render.joints, render.objects));
   const views3 = views.map((_, i) => {
     const o = render.offset(i), j = render.joints[i];
     return { root: o, t: frame.subarray(o + 4, o + 4 + 3 * j), r: frame.subarray(o + 4 + 3 * j, o + 4 + 7 * j) };
@@ -86,13 +98,17 @@ export function createSceneView(canvas: HTMLCanvasElement, doc: SceneDocument, r
           o.position.set(frame[v.root], frame[v.root + 1], frame[v.root + 2]);
           o.rotation.set(0, frame[v.root + 3], 0);
         }
+        for (let i = 0, at = render.objectsOffset; i < objects.length; i++, at += 4) {
+          objects[i].position.set(frame[at], frame[at + 1], frame[at + 2]);
+          objects[i].visible = frame[at + 3] === 1;
+        }
       }
       viewer.render();
       return last;
     },
     dispose() {
       for (const v of views) { scene.remove(v.object); v.dispose(); }
-      for (const m of extras) { scene.remove(m); m.geometry.dispose(); (m.material as THREE.Material).dispose(); }
+      for (const m of [...extras, ...objects]) { scene.remove(m); m.geometry.dispose(); (m.material as THREE.Material).dispose(); }
       viewer.dispose();
     },
   };

@@ -6,19 +6,41 @@
 import type { TaskHandle } from '../../behavior/body/index.ts';
 import type { SceneSimulation } from '../scene/index.ts';
 import type { SimAnswers, SimNotice, SimRequest } from './protocol.ts';
-import type { RenderBuffer } from './render-buffer.ts';
+import type { ObjectWriter, RenderBuffer } from './render-buffer.ts';
+
+/** The scene objects the renderer draws: the document's props, then its thrown balls, in order. */
+export function sceneObjectCount(doc: { readonly props: readonly unknown[]; readonly throws: readonly unknown[] }): number {
+  return doc.props.length + doc.throws.length;
+}
 
 /** A simulation with its render buffer. */
-export class SimHost {
+export class SimHost implements ObjectWriter {
+  private readonly ballIds: readonly string[];
   private logSeen = 0;
   private diagnosticsSeen = 0;
   private readonly tasks: { character: string; handle: TaskHandle; reported: boolean }[] = [];
   private notices: SimNotice[] = [];
 
   /** `kill` terminates a pose worker for fault-injection tests (absent in one thread). */
-  constructor(readonly sim: SceneSimulation, private readonly render: RenderBuffer, private readonly kill?: (worker: number) => boolean) {
+  constructor(readonly sim: SceneSimulation, private readonly render: RenderBuffer, throws: readonly { readonly ball: { readonly id: string } }[], private readonly kill?: (worker: number) => boolean) {
+    this.ballIds = throws.map((t) => t.ball.id);
     render.reset();
-    render.write(sim.frame, sim.world.characters);
+    render.write(sim.frame, sim.world.characters, this);
+  }
+
+  /** Props where they are; balls while they fly or rest on the floor (not before the throw, nor after a hit). */
+  writeObjects(data: Float32Array, offset: number): void {
+    let o = offset;
+    const props = this.sim.props.props;
+    for (let i = 0; i < props.length; i++, o += 4) {
+      const p = props[i].position;
+      data[o] = p[0]; data[o + 1] = p[1]; data[o + 2] = p[2]; data[o + 3] = 1;
+    }
+    for (let i = 0; i < this.ballIds.length; i++, o += 4) {
+      const b = this.sim.balls.ball(this.ballIds[i]);
+      const shown = b !== undefined && (b.state === 'flying' || b.state === 'landed');
+      data[o] = b?.position[0] ?? 0; data[o + 1] = b?.position[1] ?? 0; data[o + 2] = b?.position[2] ?? 0; data[o + 3] = shown ? 1 : 0;
+    }
   }
 
   /** Answers one request (throws for an unknown character: the caller reports it). */
@@ -53,7 +75,7 @@ export class SimHost {
   step(n: number): void {
     if (n <= 0) return;
     this.sim.step(n);
-    this.render.write(this.sim.frame, this.sim.world.characters);
+    this.render.write(this.sim.frame, this.sim.world.characters, this);
     this.collect();
   }
 

@@ -9,7 +9,7 @@ import { createSceneSimulation, loadStandardEnv, validateSceneDocument, worldSce
 import { createSplitWorld } from '../workers/index.ts';
 import type { SimRequest } from './protocol.ts';
 import { RenderBuffer } from './render-buffer.ts';
-import { SimHost } from './sim-host.ts';
+import { SimHost, sceneObjectCount } from './sim-host.ts';
 import { spawnBrowserPoseWorker } from './spawn-browser.ts';
 
 /** Messages the page sends. */
@@ -46,7 +46,7 @@ scope.onmessage = (e) => {
           workers: m.workers, spawn: spawnBrowserPoseWorker, ...(m.workerTimeoutMs !== undefined ? { timeoutMs: m.workerTimeoutMs } : {}),
           onRecover: (w, why) => scope.postMessage({ kind: 'notices', notices: [{ kind: 'diagnostic', diagnostic: { code: 'runtime/worker-restarted', severity: 'warning', path: ['workers', w], message: `pose worker ${w} was lost (${why}) and restarted; its characters were restored` } }] }),
         });
-        host = new SimHost(createSceneSimulation(v.scene, v.library, env.simulation, world), new RenderBuffer(m.render, m.joints), (w) => world.killWorker(w));
+        host = new SimHost(createSceneSimulation(v.scene, v.library, env.simulation, world), new RenderBuffer(m.render, m.joints, sceneObjectCount(v.scene)), v.scene.throws, (w) => world.killWorker(w));
         scope.postMessage({ kind: 'ready', workers: world.threads, poseKernel: world.poseKernel });
       } catch (err) {
         scope.postMessage({ kind: 'failed', message: err instanceof Error ? err.message : String(err) });
