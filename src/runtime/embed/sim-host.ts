@@ -21,7 +21,7 @@ export class SimHost implements ObjectWriter {
   private readonly tasks: { character: string; handle: TaskHandle; reported: boolean }[] = [];
   private notices: SimNotice[] = [];
 
-  /** `kill` terminates a pose worker for fault-injection tests (absent in one thread). */
+  /** `kill` makes a pose worker crash, for fault-injection tests (absent in one thread). */
   constructor(readonly sim: SceneSimulation, private readonly render: RenderBuffer, throws: readonly { readonly ball: { readonly id: string } }[], private readonly kill?: (worker: number) => boolean) {
     this.ballIds = throws.map((t) => t.ball.id);
     render.reset();
