@@ -21,6 +21,7 @@ import type { PoseGraphDef } from '../src/core/posegraph/index.ts';
 import { createReferenceHumanoid } from '../src/core/skeleton/index.ts';
 import { createWorld, type World, type WorldCharacter } from '../src/core/world/index.ts';
 import defaultType from '../public/assets/character-types/default.json' with { type: 'json' };
+import { option } from './util.ts';
 
 const DT = 1 / 60;
 
@@ -165,11 +166,6 @@ function timeWorld(world: World, c: Case, frames: number, rounds: number): numbe
     best = Math.min(best, ((performance.now() - t0) * 1000) / frames);
   }
   return best;
-}
-
-function option(args: string[], name: string, fallback: string): string {
-  const i = args.indexOf(name);
-  return i >= 0 && i + 1 < args.length ? args[i + 1] : fallback;
 }
 
 /** Runs the benchmark; prints a table and, with --json, one JSON line. */

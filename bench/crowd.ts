@@ -11,6 +11,7 @@
 import { NavEnvironmentSchema, createNavLayer, collectWalkableGeometry, defaultCharacterNav, type NavEnvironmentDef, type Navigator } from '../src/core/nav/index.ts';
 import { createRng, type Rng } from '../src/core/world/index.ts';
 import { createRecastNavigator, initRecast } from '../src/nav-recast/index.ts';
+import { quantile } from './util.ts';
 
 /** The plaza: a square sized for n agents (about 0.2 per square metre), with seeded box obstacles. */
 export function plazaEnvironment(n: number): NavEnvironmentDef {
@@ -29,10 +30,6 @@ function randomPoint(nav: Navigator, rng: Rng, half: number, out: Float64Array):
     const p = [rng.range(-half + 1, half - 1), 0, rng.range(-half + 1, half - 1)];
     if (nav.nearestPoint(p, 0.3, out)) return [out[0], out[1], out[2]];
   }
-}
-
-function quantile(sorted: number[], q: number): number {
-  return sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil(q * sorted.length) - 1))];
 }
 
 interface Row { n: number; medianMs: number; p95Ms: number; maxMs: number; detourMedianMs: number; maxPathsPerFrame: number; maxPathWaitFrames: number; maxOverlap: number }

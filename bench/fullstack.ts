@@ -27,6 +27,7 @@ import { fullstackScene } from './fullstack-scene.ts';
 import defaultType from '../public/assets/character-types/default.json' with { type: 'json' };
 import wanderTree from '../public/assets/behavior/trees/wander.json' with { type: 'json' };
 import wanderStepTree from '../public/assets/behavior/trees/wander-step.json' with { type: 'json' };
+import { option, quantile } from './util.ts';
 
 const TREES: Record<string, unknown> = { wander: wanderTree, 'wander-step': wanderStepTree };
 
@@ -40,15 +41,6 @@ interface Row {
   n: number; workers: number; medianMs: number; p99Ms: number; poseMedianMs: number; navMedianMs: number;
   /** Not in the JSON: the rest of the frame, the memory, and what the characters were doing. */
   absorbMedianMs: number; restMedianMs: number; checkpointMs: number; rss: number; rssGrowth: number; walking: number; gazing: number; reaching: number; diagnostics: number; setupS: number;
-}
-
-function quantile(sorted: Float64Array, q: number): number {
-  return sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil(q * sorted.length) - 1))];
-}
-
-function option(args: string[], name: string, fallback: string): string {
-  const i = args.indexOf(name);
-  return i >= 0 && i + 1 < args.length ? args[i + 1] : fallback;
 }
 
 /** Least-squares slope of y over x. */

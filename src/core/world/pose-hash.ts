@@ -140,7 +140,8 @@ export function createPoseHasher(): PoseHasher {
 const sharedHasher = new FnvPoseHasher();
 const sortScratch: PoseHashInput[] = [];
 
-function byId(a: PoseHashInput, b: PoseHashInput): number {
+/** Orders by id (code-unit order, the same in every engine): the world's character order. */
+export function compareById(a: { readonly id: string }, b: { readonly id: string }): number {
   return a.id < b.id ? -1 : a.id > b.id ? 1 : 0;
 }
 
@@ -154,7 +155,7 @@ export function hashPoses(chars: readonly PoseHashInput[]): number {
   const list = sortScratch;
   list.length = 0;
   for (let i = 0; i < chars.length; i++) list.push(chars[i]);
-  list.sort(byId);
+  list.sort(compareById);
   try {
     const hasher = sharedHasher;
     hasher.reset();

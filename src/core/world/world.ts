@@ -11,7 +11,7 @@ import { compilePoseGraph } from '../posegraph/index.ts';
 import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
 import { skeletonForType, validateWorldScene, type WorldSceneDef } from '../scene/index.ts';
 import { computeWorldTransforms, type SkeletonDef } from '../skeleton/index.ts';
-import { createPoseHasher, type PoseHasher } from './pose-hash.ts';
+import { compareById, createPoseHasher, type PoseHasher } from './pose-hash.ts';
 import { rngForStream, type Rng } from './rng.ts';
 
 /** What a world needs besides its scene: the node registry and the clip library. */
@@ -86,6 +86,8 @@ export interface World {
   poseHash(): number;
   snapshot(): WorldSnapshot;
   restore(snapshot: WorldSnapshot): void;
+  /** Puts the world back where it was built: frame 0, from a snapshot taken then. */
+  restoreStart(): void;
   /**
    * Navigation, when the scene has an environment: stepped before the coordinators each
    * frame, it writes the roots of characters with a `nav` block.
@@ -113,6 +115,22 @@ export function hashWorldCharacters(hasher: PoseHasher, characters: readonly Pic
     hasher.addFloat(c.root.heading);
   }
   return hasher.value();
+}
+
+/**
+ * Hands a character's navigation agent to a root claim and back: while a choreographer's
+ * root-motion request holds the root, navigation holds the agent where the root is; the
+ * frame it ends, the agent is navigation's again. `claimed[i]` remembers which. Shared by
+ * every world (one thread, or coordinators in pose workers). Allocates: no.
+ */
+export function holdForClaim(navigation: SceneNavigation | undefined, id: string, active: boolean, position: Float64Array, claimed: Uint8Array, i: number): void {
+  if (active) {
+    navigation?.holdAgent(id, position);
+    claimed[i] = 1;
+  } else if (claimed[i] === 1) {
+    navigation?.holdAgent(id, null); // hand the root back to navigation
+    claimed[i] = 0;
+  }
 }
 
 function unknownType(typeId: string): never {
@@ -164,7 +182,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     return bound;
   };
   for (const t of scene.characterTypes) bindType(t.id);
-  const sorted = [...scene.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
+  const sorted = [...scene.characters].sort(compareById);
   for (const c of sorted) bindType(c.type, c.height);
   const poseKernel = env.poseKernel ?? (isWasmSimdSupported() ? 'wasm' : 'js');
   // The arena holds every pose slot and every clip the characters may bind (once per clip
@@ -210,6 +228,32 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     }
   };
   refreshWorldTransforms();
+  const snapshot = (): WorldSnapshot => ({
+    frame,
+    characters: characters.map((c, i) => ({
+      rng: c.rng.state(), position: c.root.position.slice(), velocity: c.root.velocity.slice(),
+      heading: c.root.heading, angularVelocity: c.root.angularVelocity, rootClaimed: claimed[i] === 1,
+      coordinator: c.coordinator.snapshot(),
+    })),
+    navigation: navigation?.snapshot(),
+  });
+  const restore = (s: WorldSnapshot): void => {
+    if (navigation && s.navigation) navigation.restore(s.navigation);
+    frame = s.frame;
+    s.characters.forEach((cs, i) => {
+      const c = characters[i];
+      c.rng.setState(cs.rng);
+      c.root.position.set(cs.position);
+      c.root.velocity.set(cs.velocity);
+      c.root.heading = cs.heading;
+      c.root.angularVelocity = cs.angularVelocity;
+      claimed[i] = cs.rootClaimed ? 1 : 0;
+      c.coordinator.restore(cs.coordinator);
+    });
+    refreshWorldTransforms();
+  };
+  /** Where restoreStart goes back to (a copy of every character's state, taken once). */
+  const start = snapshot();
 
   return {
     get frame() { return frame; },
@@ -226,31 +270,15 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
           const c = characters[i];
           c.coordinator.update(clock, c.root, c.rng);
           const claim = c.coordinator.rootClaim;
-          if (claim.active) {
-            applyRootClaim(c.root, claim, dt);
-            navigation?.holdAgent(c.id, c.root.position);
-            claimed[i] = 1;
-          } else if (claimed[i] === 1) {
-            navigation?.holdAgent(c.id, null); // hand the root back to navigation
-            claimed[i] = 0;
-          }
+          if (claim.active) applyRootClaim(c.root, claim, dt);
+          holdForClaim(navigation, c.id, claim.active, c.root.position, claimed, i);
         }
         frame++;
       }
       refreshWorldTransforms();
     },
     poseHash: () => hashWorldCharacters(hasher, characters),
-    snapshot() {
-      return {
-        frame,
-        characters: characters.map((c, i) => ({
-          rng: c.rng.state(), position: c.root.position.slice(), velocity: c.root.velocity.slice(),
-          heading: c.root.heading, angularVelocity: c.root.angularVelocity, rootClaimed: claimed[i] === 1,
-          coordinator: c.coordinator.snapshot(),
-        })),
-        navigation: navigation?.snapshot(),
-      };
-    },
+    snapshot,
     navigation,
     poseKernel,
     dispose() {
@@ -258,20 +286,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
       navigation?.dispose();
       arena?.dispose();
     },
-    restore(s) {
-      if (navigation && s.navigation) navigation.restore(s.navigation);
-      frame = s.frame;
-      s.characters.forEach((cs, i) => {
-        const c = characters[i];
-        c.rng.setState(cs.rng);
-        c.root.position.set(cs.position);
-        c.root.velocity.set(cs.velocity);
-        c.root.heading = cs.heading;
-        c.root.angularVelocity = cs.angularVelocity;
-        claimed[i] = cs.rootClaimed ? 1 : 0;
-        c.coordinator.restore(cs.coordinator);
-      });
-      refreshWorldTransforms();
-    },
+    restore,
+    restoreStart: () => restore(start),
   };
 }

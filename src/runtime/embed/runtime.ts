@@ -13,13 +13,13 @@ import type { Diagnostic } from '../../core/diagnostics/index.ts';
 import { skeletonForType } from '../../core/scene/index.ts';
 import { liveRagdollWorlds } from '../../choreographers/physical-reaction/index.ts';
 import { liveWasmPoseArenas } from '../../core/pose/index.ts';
-import { createFixedStepLoop } from '../../core/world/index.ts';
+import { compareById } from '../../core/world/index.ts';
 import { recastLiveObjects } from '../../nav-recast/index.ts';
 import { createSceneSimulation, loadStandardEnv, validateSceneDocument, type SceneDocument } from '../scene/index.ts';
 import type { RuntimeMode, SimAnswers, SimNotice, SimRequest } from './protocol.ts';
 import { RenderBuffer, renderBufferBytes } from './render-buffer.ts';
 import { createSceneView, type SceneView } from './scene-view.ts';
-import { SimHost, sceneObjectCount } from './sim-host.ts';
+import { createPlayLoop, SimHost, sceneObjectCount } from './sim-host.ts';
 import type { SimWorkerInput } from './sim-worker.browser.ts';
 
 /** createWorld's options. */
@@ -109,7 +109,7 @@ export async function createWorld(options: WorldOptions): Promise<AdaptWorld> {
   if (!v.ok) throw new SceneInvalidError(v.diagnostics);
   const doc = v.scene;
   const types = new Map(doc.characterTypes.map((t) => [t.id, t] as const));
-  const sorted = [...doc.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
+  const sorted = [...doc.characters].sort(compareById);
   const joints = sorted.map((c) => skeletonForType(types.get(c.type) as SceneDocument['characterTypes'][number], c.height).parents.length);
   const wanted = options.workers ?? 2;
   const isolated = typeof SharedArrayBuffer !== 'undefined' && (globalThis as { crossOriginIsolated?: boolean }).crossOriginIsolated === true;
@@ -218,17 +218,7 @@ export class SceneInvalidError extends Error {
 }
 
 function mainTransport(host: SimHost, dispatch: (n: readonly SimNotice[]) => void): Transport {
-  const loop = createFixedStepLoop({ rate: 60, maxStepsPerTick: 4 });
-  let timer: ReturnType<typeof setTimeout> | undefined;
-  let playing = false;
-  const tick = (): void => {
-    if (!playing) return;
-    const n = loop.tick(performance.now() / 1000);
-    host.step(n);
-    loop.advance(n);
-    dispatch(host.takeNotices());
-    timer = setTimeout(tick, 1000 / 120);
-  };
+  const player = createPlayLoop(host, () => dispatch(host.takeNotices()));
   return {
     workers: 0,
     request: (req) => {
@@ -240,9 +230,9 @@ function mainTransport(host: SimHost, dispatch: (n: readonly SimNotice[]) => voi
         return Promise.reject(e instanceof Error ? e : new Error(String(e)));
       }
     },
-    play() { if (!playing) { playing = true; loop.reset(); tick(); } },
-    pause() { playing = false; if (timer !== undefined) clearTimeout(timer); },
-    dispose() { playing = false; if (timer !== undefined) clearTimeout(timer); host.sim.dispose(); },
+    play: () => player.play(),
+    pause: () => player.pause(),
+    dispose() { player.pause(); host.sim.dispose(); },
   };
 }
 

@@ -6,6 +6,7 @@
  */
 import * as THREE from 'three';
 import { skeletonForType } from '../../core/scene/index.ts';
+import { compareById } from '../../core/world/index.ts';
 import { createSkeletonView, createViewer, type SkeletonView, type Viewer } from '../../viewer/index.ts';
 import type { SceneDocument } from '../scene/index.ts';
 import { renderFloats, type RenderBuffer } from './render-buffer.ts';
@@ -61,7 +62,7 @@ export function createSceneView(canvas: HTMLCanvasElement, doc: SceneDocument, r
     }
   }
   const types = new Map(doc.characterTypes.map((t) => [t.id, t] as const));
-  const sorted = [...doc.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
+  const sorted = [...doc.characters].sort(compareById);
   const views: SkeletonView[] = sorted.map((c, i) => {
     const type = types.get(c.type);
     if (type === undefined) throw new Error(`[view] unknown character type "${c.type}"`);

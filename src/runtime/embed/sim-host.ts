@@ -4,6 +4,7 @@
  * render buffer, and collects notices (event transitions, tasks that ended, diagnostics).
  */
 import type { TaskHandle } from '../../behavior/body/index.ts';
+import { createFixedStepLoop } from '../../core/world/index.ts';
 import type { SceneSimulation } from '../scene/index.ts';
 import type { SimAnswers, SimNotice, SimRequest } from './protocol.ts';
 import type { ObjectWriter, RenderBuffer } from './render-buffer.ts';
@@ -17,7 +18,8 @@ export function sceneObjectCount(doc: { readonly props: readonly unknown[]; read
 export class SimHost implements ObjectWriter {
   private readonly ballIds: readonly string[];
   private logSeen = 0;
-  private diagnosticsSeen = 0;
+  /** Diagnostics already told (the stage's list is not append-only: an affordance's land in the middle). */
+  private readonly diagnosticsSeen = new Set<object>();
   private readonly tasks: { character: string; handle: TaskHandle; reported: boolean }[] = [];
   private notices: SimNotice[] = [];
 
@@ -93,7 +95,9 @@ export class SimHost implements ObjectWriter {
       if ('kind' in e && e.kind === 'event') this.notices.push({ kind: 'event', time: e.time, event: e.event, status: e.status, ...(e.reason !== undefined ? { reason: e.reason } : {}) });
     }
     const ds = this.sim.diagnostics();
-    for (; this.diagnosticsSeen < ds.length; this.diagnosticsSeen++) this.notices.push({ kind: 'diagnostic', diagnostic: ds[this.diagnosticsSeen] });
+    if (ds.length > this.diagnosticsSeen.size) {
+      for (const d of ds) if (!this.diagnosticsSeen.has(d)) { this.diagnosticsSeen.add(d); this.notices.push({ kind: 'diagnostic', diagnostic: d }); }
+    }
     for (const t of this.tasks) {
       const s = t.handle.status();
       if (t.reported || s === 'running') continue;
@@ -104,4 +108,29 @@ export class SimHost implements ObjectWriter {
     for (let i = this.tasks.length - 1; i >= 0; i--) if (this.tasks[i].reported) this.tasks.splice(i, 1);
     this.notices.push({ kind: 'frame', frame: this.sim.frame, time: this.sim.time });
   }
+}
+
+/** Plays a simulation at 60 Hz of real time: a fixed-step loop, at most 4 steps a tick. */
+export interface PlayLoop {
+  play(): void;
+  pause(): void;
+}
+
+/** The play loop of both modes (this thread, or the simulation worker); `flush` hands on the notices of each stepped tick. */
+export function createPlayLoop(host: SimHost, flush: () => void): PlayLoop {
+  const loop = createFixedStepLoop({ rate: 60, maxStepsPerTick: 4 });
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  let playing = false;
+  const tick = (): void => {
+    if (!playing) return;
+    const n = loop.tick(performance.now() / 1000);
+    host.step(n);
+    loop.advance(n);
+    if (n > 0) flush();
+    timer = setTimeout(tick, 1000 / 120);
+  };
+  return {
+    play() { if (!playing) { playing = true; loop.reset(); tick(); } },
+    pause() { playing = false; if (timer !== undefined) clearTimeout(timer); },
+  };
 }

@@ -4,12 +4,11 @@
  * (protocol.ts) and, while playing, steps at 60 Hz of real time (a fixed-step loop; at most
  * 4 steps per tick). Atomics.wait may block here, which the page's main thread may not.
  */
-import { createFixedStepLoop } from '../../core/world/index.ts';
 import { createSceneSimulation, loadStandardEnv, validateSceneDocument, worldSceneOf } from '../scene/index.ts';
 import { createSplitWorld } from '../workers/index.ts';
 import type { SimRequest } from './protocol.ts';
 import { RenderBuffer } from './render-buffer.ts';
-import { SimHost, sceneObjectCount } from './sim-host.ts';
+import { createPlayLoop, SimHost, sceneObjectCount, type PlayLoop } from './sim-host.ts';
 import { spawnBrowserPoseWorker } from './spawn-browser.ts';
 
 /** Messages the page sends. */
@@ -20,19 +19,9 @@ export type SimWorkerInput =
 
 const scope = globalThis as unknown as { onmessage: ((e: { data: SimWorkerInput }) => void) | null; postMessage(data: unknown): void; close(): void };
 let host: SimHost | undefined;
-let playing = false;
-let timer: ReturnType<typeof setTimeout> | undefined;
-const loop = createFixedStepLoop({ rate: 60, maxStepsPerTick: 4 });
+let player: PlayLoop | undefined;
 
 const flush = (): void => { if (host) scope.postMessage({ kind: 'notices', notices: host.takeNotices() }); };
-const tick = (): void => {
-  if (!playing || host === undefined) return;
-  const n = loop.tick(performance.now() / 1000);
-  host.step(n);
-  loop.advance(n);
-  if (n > 0) flush();
-  timer = setTimeout(tick, 1000 / 120);
-};
 
 scope.onmessage = (e) => {
   const m = e.data;
@@ -47,6 +36,7 @@ scope.onmessage = (e) => {
           onRecover: (w, why) => scope.postMessage({ kind: 'notices', notices: [{ kind: 'diagnostic', diagnostic: { code: 'runtime/worker-restarted', severity: 'warning', path: ['workers', w], message: `pose worker ${w} was lost (${why}) and restarted; its characters were restored` } }] }),
         });
         host = new SimHost(createSceneSimulation(v.scene, v.library, env.simulation, world), new RenderBuffer(m.render, m.joints, sceneObjectCount(v.scene)), v.scene.throws, (w) => world.killWorker(w));
+        player = createPlayLoop(host, flush);
         scope.postMessage({ kind: 'ready', workers: world.threads, poseKernel: world.poseKernel });
       } catch (err) {
         scope.postMessage({ kind: 'failed', message: err instanceof Error ? err.message : String(err) });
@@ -62,13 +52,11 @@ scope.onmessage = (e) => {
       scope.postMessage({ kind: 'answer', id: m.id, error: err instanceof Error ? err.message : String(err) });
     }
   } else if (m.kind === 'play') {
-    if (!playing) { playing = true; loop.reset(); tick(); }
+    player?.play();
   } else if (m.kind === 'pause') {
-    playing = false;
-    if (timer !== undefined) clearTimeout(timer);
+    player?.pause();
   } else if (m.kind === 'dispose') {
-    playing = false;
-    if (timer !== undefined) clearTimeout(timer);
+    player?.pause();
     host?.sim.dispose();
     host = undefined;
     scope.postMessage({ kind: 'disposed' });

@@ -116,14 +116,13 @@ function buildParts(doc: SceneDocument, library: TreeLibrary, env: SimulationEnv
  *
  * Snapshot and restore: the world's state (time, RNG streams, coordinators, navigation) is
  * plain data, but behavior trees hold running tasks, so a restore rebuilds behavior by
- * replay, as DESIGN.md section 8 allows: the world goes back to its frame-0 snapshot, the
+ * replay, as DESIGN.md section 8 allows: the world goes back to its start (restoreStart), the
  * behavior side is built anew, and the recorded inputs (events, messages, Body and Actor
  * calls made through this object) are applied again at their frames up to the snapshot's.
  * Exact, bit for bit; its cost is re-simulating that many frames.
  */
 export function createSceneSimulation(doc: SceneDocument, library: TreeLibrary, env: SimulationEnv, prebuilt?: World): SceneSimulation {
   const world = prebuilt ?? createWorld(worldSceneOf(doc), env);
-  const initial = world.snapshot();
   let parts = buildParts(doc, library, env, world);
   const inputs: SimulationInput[] = [];
   const events = new Map(doc.events.map((e) => [e.id, e] as const));
@@ -183,7 +182,7 @@ export function createSceneSimulation(doc: SceneDocument, library: TreeLibrary, 
     restore(snap) {
       if (snap.inputs > inputs.length) throw new Error(`[simulation] the snapshot has ${snap.inputs} inputs; this simulation has recorded ${inputs.length}`);
       for (const c of parts.chars.values()) c.body.dispose();
-      world.restore(initial);
+      world.restoreStart();
       parts = buildParts(doc, library, env, world);
       inputs.length = snap.inputs;
       for (const input of inputs) {

@@ -10,7 +10,7 @@ import type { PoseNodeRegistry } from '../../core/coordinator/index.ts';
 import { createWorld, type World, type WorldSnapshot } from '../../core/world/index.ts';
 import { ByteChannel } from './channel.ts';
 import {
-  DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_CRASH, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
+  DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_CRASH, OP_FRAME, OP_RESET, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
   type FrameChanges, type FrameCommands, type PoseWorkerHello, type PoseWorkerInit,
 } from './protocol.ts';
 import { characterState, type CharacterState } from './shared-state.ts';
@@ -81,6 +81,7 @@ export class PoseHost {
         if (op === OP_FRAME) this.frame();
         else if (op === OP_SNAPSHOT) this.reply.write(this.world.snapshot());
         else if (op === OP_RESTORE) this.restore();
+        else if (op === OP_RESET) this.restoreStart();
         else if (op === OP_CHECKPOINT) this.emit({ kind: 'checkpoint', frame: this.world.frame, snapshot: this.world.snapshot() });
         else if (op === OP_STOP) stop = true;
       } catch (e) {
@@ -125,6 +126,16 @@ export class PoseHost {
 
   private restore(): void {
     this.world.restore(this.command.read() as WorldSnapshot);
+    this.restored();
+  }
+
+  private restoreStart(): void {
+    this.world.restoreStart();
+    this.restored();
+  }
+
+  /** After a restore: every character's results into shared memory, and all statuses as the reply. */
+  private restored(): void {
     for (let i = 0; i < this.states.length; i++) this.writeBack(i);
     this.reply.write(this.initialChanges());
   }

@@ -25,10 +25,19 @@ export function startPoseWorker(port: WorkerPort): void {
       const host = new PoseHost(init, env, (m) => port.post(m));
       port.post({ kind: 'ready', changes: host.initialChanges() });
       // leave the message handler first, so the ready message goes out before the loop blocks
-      setTimeout(() => { host.loop(); port.close(); }, 0);
-    }).catch((e: unknown) => port.post({ kind: 'failed', message: e instanceof Error ? e.message : String(e) }));
+      setTimeout(() => serve(host, port), 0);
+    }).catch(failed(port));
   });
 }
+
+/** Runs the host's loop until it is told to stop (or replaced), then closes the port: the worker ends. */
+function serve(host: PoseHost, port: WorkerPort): void {
+  host.loop();
+  port.close();
+}
+
+/** Reports a start-up failure to the pool. */
+const failed = (port: WorkerPort) => (e: unknown): void => port.post({ kind: 'failed', message: e instanceof Error ? e.message : String(e) });
 
 /** A spare: loads the environment, says SPARE_READY, blocks until activated, then runs as that member. */
 function startSpare(spare: PoseSpareInit, port: WorkerPort): void {
@@ -46,9 +55,7 @@ function startSpare(spare: PoseSpareInit, port: WorkerPort): void {
         command: m.command, reply: m.reply, generation: a.generation, ...(a.restore !== undefined ? { restore: a.restore } : {}),
         ...(spare.poseKernel !== undefined ? { poseKernel: spare.poseKernel } : {}),
       };
-      const host = new PoseHost(init, env, (msg) => port.post(msg));
-      host.loop();
-      port.close();
+      serve(new PoseHost(init, env, (msg) => port.post(msg)), port);
     }, 0);
-  }).catch((e: unknown) => port.post({ kind: 'failed', message: e instanceof Error ? e.message : String(e) }));
+  }).catch(failed(port));
 }

@@ -15,7 +15,8 @@ export const GO = 0, DONE = 1, OP = 2, FAILED = 3, READY = 4, GENERATION = 5;
 export const CONTROL_WORDS = 6;
 
 /** OP_CRASH is fault injection for tests: the worker leaves its loop without answering and closes, as a crash would. */
-export const OP_FRAME = 1, OP_SNAPSHOT = 2, OP_RESTORE = 3, OP_STOP = 4, OP_CHECKPOINT = 5, OP_CRASH = 6;
+/** OP_RESET puts a worker's world back to its start (its own start snapshot). */
+export const OP_FRAME = 1, OP_SNAPSHOT = 2, OP_RESTORE = 3, OP_STOP = 4, OP_CHECKPOINT = 5, OP_CRASH = 6, OP_RESET = 7;
 
 /** Bytes of each worker's command and reply channels. */
 export const CHANNEL_BYTES = 1 << 20;

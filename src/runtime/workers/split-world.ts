@@ -13,7 +13,7 @@
 import { createSceneNavigation } from '../../core/nav/index.ts';
 import { compilePoseGraph } from '../../core/posegraph/index.ts';
 import { skeletonForType, validateWorldScene, type WorldSceneDef } from '../../core/scene/index.ts';
-import { createPoseHasher, hashWorldCharacters, rngForStream, type World, type WorldCharacter, type WorldEnv, type WorldSnapshot } from '../../core/world/index.ts';
+import { compareById, createPoseHasher, hashWorldCharacters, holdForClaim, rngForStream, type World, type WorldCharacter, type WorldEnv, type WorldSnapshot } from '../../core/world/index.ts';
 import type { Diagnostic } from '../../core/diagnostics/index.ts';
 import type { StepClock } from '../../core/coordinator/index.ts';
 import { CoordinatorMirror } from './coordinator-mirror.ts';
@@ -64,7 +64,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   const scene: WorldSceneDef = v.scene;
   const rate = env.rate ?? 60, dt = 1 / rate;
   const k = Math.max(1, Math.min(options.workers, scene.characters.length || 1));
-  const sorted = [...scene.characters].sort((a, b) => (a.id < b.id ? -1 : a.id > b.id ? 1 : 0));
+  const sorted = [...scene.characters].sort(compareById);
   const types = new Map(scene.characterTypes.map((t) => [t.id, t] as const));
   const bound = sorted.map((c) => {
     const type = types.get(c.type);
@@ -111,6 +111,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
   const navigation = scene.environment
     ? createSceneNavigation(scene.environment, characters.map((c, i) => ({ id: c.id, nav: sorted[i].nav, root: c.root })), { ...env.navigation, rate })
     : undefined;
+  const navStart = navigation?.snapshot();
   const claimed = new Uint8Array(characters.length);
   const hasher = createPoseHasher();
   const clock: StepClock = { dt, time: 0, frame: 0 };
@@ -156,13 +157,7 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
           root.heading = s[6];
           root.angularVelocity = s[7];
           mirrors[i].absorb();
-          if (mirrors[i].rootClaim.active) {
-            navigation?.holdAgent(characters[i].id, root.position);
-            claimed[i] = 1;
-          } else if (claimed[i] === 1) {
-            navigation?.holdAgent(characters[i].id, null);
-            claimed[i] = 0;
-          }
+          holdForClaim(navigation, characters[i].id, mirrors[i].rootClaim.active, root.position, claimed, i);
         }
         replies.forEach((r, w) => apply(w, r));
         stageMs[0] = t1 - t0;
@@ -193,6 +188,22 @@ export async function createSplitWorld(sceneInput: unknown, env: WorldEnv, optio
         claimed[i] = cs.rootClaimed ? 1 : 0;
         mirrors[i].absorb();
       });
+      replies.forEach((r, w) => apply(w, r));
+    },
+    restoreStart() {
+      // each worker goes back to its own start snapshot (taken where it lives: nothing crosses)
+      if (navigation && navStart) navigation.restore(navStart);
+      frame = 0;
+      for (const p of pools) p.ops.length = 0;
+      const replies = pool.restoreStart();
+      characters.forEach((c, i) => {
+        c.root.position.set(sorted[i].position);
+        c.root.velocity.fill(0);
+        c.root.heading = sorted[i].heading;
+        c.root.angularVelocity = 0;
+        mirrors[i].absorb();
+      });
+      claimed.fill(0);
       replies.forEach((r, w) => apply(w, r));
     },
     get recoveries() { return pool.recoveries; },

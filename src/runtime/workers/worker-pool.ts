@@ -13,7 +13,7 @@
 import type { WorldSnapshot } from '../../core/world/index.ts';
 import { ByteChannel } from './channel.ts';
 import {
-  CONTROL_WORDS, DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_CRASH, OP_FRAME, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
+  CONTROL_WORDS, DONE, FAILED, GENERATION, GO, OP, OP_CHECKPOINT, OP_CRASH, OP_FRAME, OP_RESET, OP_RESTORE, OP_SNAPSHOT, OP_STOP, READY,
   CHANNEL_BYTES, SNAPSHOT_BYTES_PER_CHARACTER, SPARE_GO, SPARE_READY,
   type FrameChanges, type PoseCommand, type PoseSpareInit, type PoseWorkerHello, type PoseWorkerInit, type SpareActivation,
 } from './protocol.ts';
@@ -161,6 +161,13 @@ export class PoseWorkerPool {
   restore(parts: readonly WorldSnapshot[]): FrameChanges[] {
     const out = this.runAll(OP_RESTORE, (w) => parts[w]) as FrameChanges[];
     this.members.forEach((m, w) => { m.checkpoint = parts[w]; m.log = []; });
+    return out;
+  }
+
+  /** Every worker back to its start (frame 0); checkpoints and logs are dropped. */
+  restoreStart(): FrameChanges[] {
+    const out = this.runAll(OP_RESET, () => undefined) as FrameChanges[];
+    for (const m of this.members) { m.checkpoint = null; m.log = []; }
     return out;
   }
 
