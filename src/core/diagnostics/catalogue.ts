@@ -50,6 +50,14 @@ export const DIAGNOSTIC_CATALOGUE = {
   'link/url': { severity: 'error', title: 'The scene URL is not an http(s) URL' },
   'link/fetch': { severity: 'error', title: 'The scene URL could not be fetched' },
   'link/remote-declined': { severity: 'warning', title: 'The user declined to fetch the remote assets the scene names' },
+  // editor (src/editor)
+  'editor/not-json': { severity: 'error', title: 'The file is not JSON; the current document is kept' },
+  'editor/not-a-scene': { severity: 'error', title: 'The file is not an adapt-web scene or project; the current document is kept' },
+  'editor/project-file': { severity: 'error', title: 'The project file is not a readable zip of a scene and its assets' },
+  'editor/storage': { severity: 'warning', title: 'Autosave storage (IndexedDB) is not available; edits are not kept across reloads' },
+  'editor/connection-refused': { severity: 'warning', title: 'The connection was refused: it would make the graph invalid' },
+  'editor/local-assets': { severity: 'warning', title: 'The scene uses files that exist only on this machine; a link cannot carry them (save a project file)' },
+  'editor/link-too-long': { severity: 'info', title: 'The scene is too large for a comfortable link; offered as a file instead' },
   // navigation (src/core/nav, src/nav-recast)
   'nav/empty-level': { severity: 'error', title: 'The level has no walkable geometry' },
   'nav/degenerate-level': { severity: 'error', title: 'The walkable geometry is degenerate (no area, bad indices, not finite)' },
