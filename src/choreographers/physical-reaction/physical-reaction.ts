@@ -114,6 +114,11 @@ class PhysicalReaction implements Choreographer {
     s.hasPrev = true;
   }
 
+  /** Idle, the update leaves the shadow as its input: blends read the input instead. */
+  passive(): boolean {
+    return this.state.phase === 'idle';
+  }
+
   /** One reaction frame: bring the world to the state's step, step it, blend it in. */
   private react(shadow: Pose): void {
     const s = this.state;

@@ -143,6 +143,12 @@ export interface Choreographer {
   receive(message: Message): void;
   /** A broadcast from the bus (optional). */
   onBroadcast?(message: Message): void;
+  /**
+   * True when its last update left the shadow equal to its input (a transformer at rest, such
+   * as an idle ragdoll), so a blend may read the input instead and skip the copy (optional;
+   * transformers only). Called after its update, every frame: must not allocate.
+   */
+  passive?(): boolean;
   /** Its status for the Actor layer, e.g. "playing" / "done" (optional). */
   status?(): string;
   /** Frees what it holds outside the JS heap (a physics world), when its coordinator is disposed (optional). */
