@@ -21,7 +21,7 @@ import type { AnyChoreographerType, Choreographer, FrameContext, Message, Random
 import type { PoseFilter, PoseNodeRegistry, PoseProbe } from './pose-node-types.ts';
 import { createMessageBus, type MessageBus } from './message-bus.ts';
 import { copyPlainState } from './plain-state.ts';
-import { DROP_NONE, DROP_WEIGHTS, planBlendDrop } from './blend-drop.ts';
+import { BlendDrop } from './blend-drop.ts';
 
 /** Options for {@link createCoordinator}. */
 export interface CoordinatorOptions {
@@ -39,9 +39,6 @@ export interface CoordinatorOptions {
   /** Morph target names of the character's model (default none). */
   readonly morphTargets?: readonly string[];
 }
-
-/** Blend inputs past this index are never dropped by level of detail (a 32-bit set). */
-const MAX_DROP_INPUTS = 30;
 
 /** How many diagnostics a coordinator keeps (the latest ones). */
 export const MAX_COORDINATOR_DIAGNOSTICS = 64;
@@ -180,16 +177,8 @@ class PoseCoordinator implements Coordinator {
   private readonly blendInputs: Pose[][];
   private readonly wasmLayouts: (WasmBlendLayout | null)[];
   private readonly blendWeights: Float64Array[];
-  /** Level of detail in blends (blend-drop.ts): per blend input, the choreographer that wrote it or -1. */
-  private readonly inputChor: Int16Array[];
-  /** Per choreographer: 1 for a transformer whose type can be passive. */
-  private readonly canBePassive: Uint8Array;
-  /** Per blend: the dropped-input bit set the plan below is for (-1: none yet), and the plan. */
-  private readonly dropBits: Int32Array;
-  private readonly dropPlan: Int32Array;
-  /** Per blend: its weights with the dropped inputs at zero. */
-  private readonly dropWeights: Float64Array[];
-  private readonly dropScratch: Uint8Array;
+  /** Level of detail in blends (blend-drop.ts). */
+  private readonly blendDrop: BlendDrop;
   private readonly ctx: FrameContext;
   private readonly clips: ClipLibrary;
   private readonly sampled = new Map<string, SampledClip>();
@@ -261,15 +250,7 @@ class PoseCoordinator implements Coordinator {
     this.wasmLayouts = plan.blends.map((b) => (arena ? arena.bindLayout(b.layout, skeleton) : null));
     const weights = this.weights;
     this.blendWeights = plan.blends.map((b) => weights.subarray(b.weightBase, b.weightBase + b.inputSlots.length));
-    this.inputChor = plan.blends.map((b) => Int16Array.from(b.inputSlots, (s, k) => {
-      const p = plan.slotProducers[s];
-      return p.kind === 'choreographer' && k < MAX_DROP_INPUTS ? p.index : -1;
-    }));
-    this.canBePassive = Uint8Array.from(plan.choreographers, (c, i) => (c.inputSlot >= 0 && this.chors[i].passive !== undefined ? 1 : 0));
-    this.dropBits = new Int32Array(plan.blends.length).fill(-1);
-    this.dropPlan = new Int32Array(plan.blends.length).fill(DROP_NONE);
-    this.dropWeights = plan.blends.map((b) => new Float64Array(b.inputSlots.length));
-    this.dropScratch = new Uint8Array(plan.nJoints);
+    this.blendDrop = new BlendDrop(plan, this.chors);
     this.ctx = {
       dt: 0, time: 0, frame: 0, params: this.current,
       root: { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 },
@@ -437,53 +418,22 @@ class PoseCoordinator implements Coordinator {
   private runBlend(i: number): void {
     const b = this.plan.blends[i];
     const out = this.slots[b.slot], inputs = this.blendInputs[i];
-    let weights = this.blendWeights[i];
-    const dropped = this.droppedInputs(i);
-    if (dropped !== 0) {
-      if (dropped !== this.dropBits[i]) {
-        this.dropBits[i] = dropped;
-        this.dropPlan[i] = planBlendDrop(b.layout, dropped, this.dropScratch);
-      }
-      const planned = this.dropPlan[i];
-      if (planned >= 0) {
-        const src = inputs[planned];
-        out.t.set(src.t);
-        out.r.set(src.r);
-        if (out.channels.length === src.channels.length) out.channels.set(src.channels);
-        this.refValid[i] = 1;
-        return;
-      }
-      if (planned === DROP_WEIGHTS) {
-        const w = this.dropWeights[i];
-        let sum = 0;
-        for (let k = 0; k < w.length; k++) {
-          const v = (dropped & (1 << k)) !== 0 ? 0 : weights[k];
-          w[k] = v;
-          sum += v;
-        }
-        if (sum > 0) weights = w;
-      }
-    }
-    const refValid = this.refValid[i] === 1;
-    const wl = this.wasmLayouts[i];
-    if (this.arena !== undefined && wl !== null) {
-      blendPosesWasm(this.arena, wl, out, inputs, weights, b.layout, this.scratch, this.skeleton, refValid);
+    const choice = this.blendDrop.choose(i, this.blendWeights[i], this.shares.bypassed);
+    if (choice.copy >= 0) {
+      const src = inputs[choice.copy];
+      out.t.set(src.t);
+      out.r.set(src.r);
+      if (out.channels.length === src.channels.length) out.channels.set(src.channels);
     } else {
-      blendPoses(out, inputs, weights, b.layout, this.scratch, this.skeleton, refValid);
+      const refValid = this.refValid[i] === 1;
+      const wl = this.wasmLayouts[i];
+      if (this.arena !== undefined && wl !== null) {
+        blendPosesWasm(this.arena, wl, out, inputs, choice.weights, b.layout, this.scratch, this.skeleton, refValid);
+      } else {
+        blendPoses(out, inputs, choice.weights, b.layout, this.scratch, this.skeleton, refValid);
+      }
     }
     this.refValid[i] = 1;
-  }
-
-  /** Bit set of blend i's inputs written by a bypassed or passive choreographer this frame. */
-  private droppedInputs(i: number): number {
-    const ic = this.inputChor[i], bypassed = this.shares.bypassed;
-    let bits = 0;
-    for (let k = 0; k < ic.length; k++) {
-      const c = ic[k];
-      if (c < 0) continue;
-      if (bypassed[c] === 1 || (this.canBePassive[c] === 1 && this.chors[c].passive!())) bits |= 1 << k;
-    }
-    return bits;
   }
 
   /**

@@ -83,9 +83,11 @@ describe('the coordinator drops a passive ragdoll from its blend', () => {
     const v = validatePoseGraph(doc as PoseGraphDef, registry, skeleton);
     if (!v.ok) throw new Error(JSON.stringify(v.diagnostics));
     const co = createCoordinator(compilePoseGraph(v.graph, registry, skeleton), { registry, skeleton, clips });
-    const ref = createCoordinator(compilePoseGraph(validatePoseGraph({
+    const rv = validatePoseGraph({
       kind: 'posegraph', schemaVersion: 1, nodes: [doc.nodes[0], doc.nodes[3]], edges: [{ from: 'clip', to: 'output' }],
-    }, registry, skeleton).graph!, registry, skeleton), { registry, skeleton, clips });
+    }, registry, skeleton);
+    if (!rv.ok) throw new Error(JSON.stringify(rv.diagnostics));
+    const ref = createCoordinator(compilePoseGraph(rv.graph, registry, skeleton), { registry, skeleton, clips });
     const root: RootState = { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 };
     const rng = { next: () => 0.5 };
     let frame = 0;
