@@ -9,9 +9,9 @@
  * Messages: none. Status: 'idle' | 'walking' | 'running' | 'turning'.
  */
 import type { ClipDef, SampledClip } from '../../core/clip/index.ts';
-import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type FrameContext, type Message } from '../../core/coordinator/index.ts';
+import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type FrameContext, type Message, type PoseBlender } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
-import { blendPoses, createBlendLayout, createBlendScratch, createPose, type BlendLayout, type BlendScratch, type Pose } from '../../core/pose/index.ts';
+import { createBlendLayout, type Pose } from '../../core/pose/index.ts';
 import { namedMask } from '../../core/skeleton/index.ts';
 import { createBlendSpace, targetWeights, type BlendSpace } from './blend-space.ts';
 import { findLegJoints, Legs, LEGS_IN } from './legs.ts';
@@ -36,19 +36,19 @@ const IS_RUNNING_FALSE: Message = { type: 'IsRunning', data: { value: false } };
 export class Locomotion implements Choreographer {
   readonly state: LocomotionState;
   private readonly space: BlendSpace;
-  private readonly sampled: (SampledClip | null)[] = [];
-  private readonly poses: Pose[] = [];
+  private readonly sampled: readonly (SampledClip | null)[];
+  /** Scratch (shared by the world's characters): one pose per slot, and the blend. */
+  private readonly poses: readonly Pose[];
   private readonly out: Pose;
-  private readonly layout: BlendLayout;
-  private readonly scratch: BlendScratch;
+  private readonly blender: PoseBlender;
   private readonly legs: Legs | null;
   private readonly mask: Uint8Array;
   /** Per slot: contacts in phase units (foot 0 left / 1 right, start, end), 4 at most. */
   private readonly contacts: Float64Array;
   private readonly nContacts: Int8Array;
   /** Per slot: event phases and their messages. */
-  private readonly eventPhase: Float64Array[] = [];
-  private readonly eventMsg: ClipEventMessage[][] = [];
+  private readonly eventPhase: readonly Float64Array[];
+  private readonly eventMsg: readonly (readonly ClipEventMessage[])[];
   /** Scratch: target weights, blend-space input, the time a clip is sampled at. */
   private readonly target = new Float64Array(SLOT_COUNT);
   private readonly bsIn = new Float64Array(4);
@@ -66,51 +66,34 @@ export class Locomotion implements Choreographer {
     this.mask = bind.mask;
     this.num = Float64Array.from([params.minRate, params.maxRate, params.weightTimeS, params.maxWeightRate, params.runThreshold, params.runHysteresis, params.turnMaxSpeed]);
     const names = slotClipNames(params);
-    const defs: (ClipDef | null)[] = [];
-    const durations: number[] = [];
-    this.contacts = new Float64Array(SLOT_COUNT * 12);
-    this.nContacts = new Int8Array(SLOT_COUNT);
-    const full = namedMask(skeleton, 'fullBody');
     for (let i = 0; i < SLOT_COUNT; i++) {
-      const s = bind.clip(names[i]) ?? null;
-      if (s === null) {
-        bind.report(diagnostic('choreographer/unknown-clip', ['params', `${LOCOMOTION_SLOTS[i]}Clip`],
-          `locomotion "${bind.id}": no clip "${names[i]}" for ${LOCOMOTION_SLOTS[i]}; the blend space goes on without it.`));
-      }
-      this.sampled.push(s);
-      defs.push(s ? s.bound.clip : null);
-      const d = s ? s.bound.duration : 0;
-      durations.push(d);
-      this.poses.push(createPose(skeleton));
-      this.bindContactsAndEvents(i, s, d);
+      if (bind.clip(names[i]) !== undefined) continue;
+      bind.report(diagnostic('choreographer/unknown-clip', ['params', `${LOCOMOTION_SLOTS[i]}Clip`],
+        `locomotion "${bind.id}": no clip "${names[i]}" for ${LOCOMOTION_SLOTS[i]}; the blend space goes on without it.`));
     }
-    this.space = createBlendSpace(defs, durations);
-    this.layout = createBlendLayout(this.poses.map(() => full), this.poses.map(() => false));
-    this.scratch = createBlendScratch(skeleton.parents.length);
-    this.out = createPose(skeleton);
+    // Everything below but the state is the same for every character with these clips: made
+    // once per world. The poses are scratch: written and read within one update.
+    const tables = bind.shared(`tables:${bind.id}:${names.join('|')}`, () => bindTables(bind, names));
+    this.sampled = tables.sampled;
+    this.space = tables.space;
+    this.contacts = tables.contacts;
+    this.nContacts = tables.nContacts;
+    this.eventPhase = tables.eventPhase;
+    this.eventMsg = tables.eventMsg;
+    this.poses = bind.scratchPoses('slots', SLOT_COUNT);
+    this.out = bind.scratchPoses('out', 1)[0];
+    const full = namedMask(skeleton, 'fullBody');
+    this.blender = bind.shared('blender', () => bind.blender(createBlendLayout(this.poses.map(() => full), this.poses.map(() => false))));
     const legJoints = findLegJoints(skeleton);
     if (legJoints === null && (params.footLock || params.groundIk)) {
       bind.report(diagnostic('choreographer/missing-joints', ['params'], `locomotion "${bind.id}": the skeleton lacks hips or a leg chain; no foot locking or ground IK.`));
     }
-    this.legs = legJoints ? new Legs(skeleton, legJoints) : null;
+    this.legs = legJoints ? bind.shared('legs', () => new Legs(skeleton, legJoints)) : null;
     this.state = {
       started: false, phase: 0, idleTime: 0, weights: new Float64Array(SLOT_COUNT), speed: 0, running: false,
       heading: 0, rootPosition: new Float64Array(3), contact: new Uint8Array(2), lock: new Float64Array(6),
       offset: new Float64Array(6), offsetVelocity: new Float64Array(6), hipsDrop: 0, mode: 'idle',
     };
-  }
-
-  /** Contacts (phase units) and footstep/other event messages of slot i. Bind-time. */
-  private bindContactsAndEvents(i: number, s: SampledClip | null, d: number): void {
-    const clip = s?.bound.clip;
-    const list = d > 0 ? (clip?.footContacts ?? []).slice(0, 4) : [];
-    this.nContacts[i] = list.length;
-    list.forEach((c, k) => {
-      this.contacts.set([c.foot === 'left' ? 0 : 1, c.start / d, c.end / d], 12 * i + 3 * k);
-    });
-    const events = d > 0 ? (clip?.events ?? []) : [];
-    this.eventPhase.push(Float64Array.from(events, (e) => e.time / d));
-    this.eventMsg.push(clipEventMessages(clip?.name ?? '', events, this.bind.id));
   }
 
   update(frame: FrameContext, shadow: Pose): void {
@@ -184,7 +167,11 @@ export class Locomotion implements Choreographer {
       clip.sample(this.at, this.poses[i]);
       if (bs.cycle[i] === 1) cycleMass += wts[i];
     }
-    blendPoses(this.out, this.poses, wts, this.layout, this.scratch, this.bind.skeleton, false);
+    // The hemisphere reference: the first slot sampled this frame (a scratch pose that was not
+    // sampled holds another character's values).
+    const first = this.firstWeighted();
+    if (first >= 0) this.out.r.set(this.poses[first].r);
+    this.blender.blend(this.out, this.poses, wts, first >= 0);
     this.f[F_CYCLE] = cycleMass;
   }
 
@@ -215,6 +202,13 @@ export class Locomotion implements Choreographer {
     inp[LEGS_IN.LOCK] = p.footLock ? 1 : 0; inp[LEGS_IN.GROUND] = p.groundIk ? 1 : 0; inp[LEGS_IN.SOFT] = p.softReach;
     inp[LEGS_IN.MAX_GROUND] = p.maxGroundOffset;
     legs.apply(this.out, s, frame.ground);
+  }
+
+  /** The first slot with a weight and a clip, or -1. */
+  private firstWeighted(): number {
+    const wts = this.state.weights;
+    for (let i = 0; i < SLOT_COUNT; i++) if (this.sampled[i] !== null && wts[i] > 0) return i;
+    return -1;
   }
 
   /** The cycle slot with the largest weight, or -1. */
@@ -325,4 +319,42 @@ export class Locomotion implements Choreographer {
   status(): string {
     return this.state.mode;
   }
+}
+
+/** What every character's locomotion over the same clips shares (see the constructor). */
+interface LocomotionTables {
+  readonly sampled: readonly (SampledClip | null)[];
+  readonly space: BlendSpace;
+  readonly contacts: Float64Array;
+  readonly nContacts: Int8Array;
+  readonly eventPhase: readonly Float64Array[];
+  readonly eventMsg: readonly (readonly ClipEventMessage[])[];
+}
+
+/** The clips of the slots, the blend space, and the contacts and event messages per slot. Bind-time. */
+function bindTables(bind: BindContext, names: readonly string[]): LocomotionTables {
+  const sampled: (SampledClip | null)[] = [];
+  const defs: (ClipDef | null)[] = [];
+  const durations: number[] = [];
+  const contacts = new Float64Array(SLOT_COUNT * 12);
+  const nContacts = new Int8Array(SLOT_COUNT);
+  const eventPhase: Float64Array[] = [];
+  const eventMsg: ClipEventMessage[][] = [];
+  for (let i = 0; i < SLOT_COUNT; i++) {
+    const s = bind.clip(names[i]) ?? null;
+    sampled.push(s);
+    defs.push(s ? s.bound.clip : null);
+    const d = s ? s.bound.duration : 0;
+    durations.push(d);
+    const clip = s?.bound.clip;
+    const list = d > 0 ? (clip?.footContacts ?? []).slice(0, 4) : [];
+    nContacts[i] = list.length;
+    list.forEach((c, k) => {
+      contacts.set([c.foot === 'left' ? 0 : 1, c.start / d, c.end / d], 12 * i + 3 * k);
+    });
+    const events = d > 0 ? (clip?.events ?? []) : [];
+    eventPhase.push(Float64Array.from(events, (e) => e.time / d));
+    eventMsg.push(clipEventMessages(clip?.name ?? '', events, bind.id));
+  }
+  return { sampled, space: createBlendSpace(defs, durations), contacts, nContacts, eventPhase, eventMsg };
 }

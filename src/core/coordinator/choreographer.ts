@@ -9,7 +9,8 @@
 import type { ClipLibrary, SampledClip } from '../clip/index.ts';
 import type { Diagnostic } from '../diagnostics/index.ts';
 import type { GroundQuery } from '../ground/index.ts';
-import type { Pose } from '../pose/index.ts';
+import type { BlendLayout, Pose } from '../pose/index.ts';
+import type { PoseBlender } from './bind-shared.ts';
 import type { SkeletonDef } from '../skeleton/index.ts';
 import type { z } from '../zod.ts';
 
@@ -115,6 +116,21 @@ export interface BindContext {
    * needed (it binds once and caches), never per frame.
    */
   clip(name: string): SampledClip | undefined;
+  /**
+   * Bind-time data made once per key and shared by every character with this skeleton in the
+   * same world (a blend space, a layout, a table, a blender): it must never change after
+   * `make`. Keys are per choreographer type. Call at bind time only.
+   */
+  shared<T>(key: string, make: () => T): T;
+  /**
+   * `count` scratch poses shared by every character of the world, in the coordinator's kernel
+   * memory (so clips sample and blenders blend into them with the kernel): their contents are
+   * undefined when an update starts, so write before reading, and keep nothing in them across
+   * frames. Keys are per choreographer type. Bind-time.
+   */
+  scratchPoses(key: string, count: number): readonly Pose[];
+  /** A blender over `layout` with the coordinator's kernel (wrap it in `shared` to make one per world). Bind-time. */
+  blender(layout: BlendLayout): PoseBlender;
   /**
    * Records a diagnostic the user must see (a bad message, a missing clip, no face rig).
    * The coordinator keeps the latest ones; see Coordinator.diagnostics. Not for per-frame use

@@ -22,6 +22,7 @@ import type { PoseFilter, PoseNodeRegistry, PoseProbe } from './pose-node-types.
 import { createMessageBus, type MessageBus } from './message-bus.ts';
 import { copyPlainState } from './plain-state.ts';
 import { BlendDrop } from './blend-drop.ts';
+import { CoordinatorShared, sharedBindServices } from './bind-shared.ts';
 
 /** Options for {@link createCoordinator}. */
 export interface CoordinatorOptions {
@@ -34,11 +35,24 @@ export interface CoordinatorOptions {
    * kernel when omitted.
    */
   readonly arena?: WasmPoseArena;
+  /**
+   * What the world's coordinators share (bind-time data, scratch poses; see bind-shared.ts);
+   * its arena must be `arena`. Default: a set of its own.
+   */
+  readonly shared?: CoordinatorShared;
   /** The ground under the character (default: the plane y = 0). */
   readonly ground?: GroundQuery;
   /** Morph target names of the character's model (default none). */
   readonly morphTargets?: readonly string[];
 }
+
+const planIds = new WeakMap<CompiledGraph, number>();
+/** A number per compiled plan, for keys of data shared per plan. */
+function planId(plan: CompiledGraph): number {
+  if (!planIds.has(plan)) planIds.set(plan, nextPlanId++);
+  return planIds.get(plan)!;
+}
+let nextPlanId = 0;
 
 /** How many diagnostics a coordinator keeps (the latest ones). */
 export const MAX_COORDINATOR_DIAGNOSTICS = 64;
@@ -181,7 +195,7 @@ class PoseCoordinator implements Coordinator {
   private readonly blendDrop: BlendDrop;
   private readonly ctx: FrameContext;
   private readonly clips: ClipLibrary;
-  private readonly sampled = new Map<string, SampledClip>();
+  private readonly shared: CoordinatorShared;
   private readonly chorTypes: AnyChoreographerType[];
   private readonly reported: Diagnostic[] = [];
   /** The last final pose that was finite and made without a throw. */
@@ -219,10 +233,14 @@ class PoseCoordinator implements Coordinator {
       if (!type) throw new Error(`[coordinator] unknown choreographer type "${c.type}"`);
       return type;
     });
+    const shared = options.shared ?? new CoordinatorShared(arena);
+    if (shared.arena !== arena) throw new Error('[coordinator] the shared data belongs to another arena');
+    this.shared = shared;
     this.chors = plan.choreographers.map((c, i) => this.chorTypes[i].create(c.params, {
       skeleton, clips, mask: c.mask, id: c.nodeId,
       paramIndex: (name) => plan.params.names.indexOf(name),
       clip: (name) => this.sampledClip(name),
+      ...sharedBindServices(shared, skeleton, c.type),
       report: (d) => this.report(d),
       morphTargets: this.morphTargets,
       morphWeights: this.morphWeights,
@@ -247,7 +265,8 @@ class PoseCoordinator implements Coordinator {
     this.shares = createShareState(plan);
     this.scratch = createBlendScratch(plan.nJoints);
     this.blendInputs = plan.blends.map((b) => Array.from(b.inputSlots, (s) => this.slots[s]));
-    this.wasmLayouts = plan.blends.map((b) => (arena ? arena.bindLayout(b.layout, skeleton) : null));
+    // One bound copy of each layout per world: the plan (and so its layouts) is the type's.
+    this.wasmLayouts = plan.blends.map((b) => (arena ? shared.get(skeleton, `layout:${planId(plan)}:${b.nodeId}`, () => arena.bindLayout(b.layout, skeleton)) : null));
     const weights = this.weights;
     this.blendWeights = plan.blends.map((b) => weights.subarray(b.weightBase, b.weightBase + b.inputSlots.length));
     this.blendDrop = new BlendDrop(plan, this.chors);
@@ -281,14 +300,11 @@ class PoseCoordinator implements Coordinator {
 
   /** The sampled clip `name` for this coordinator's kernel, made once per name. */
   private sampledClip(name: string): SampledClip | undefined {
-    let s = this.sampled.get(name);
-    if (s === undefined) {
+    return this.shared.get(this.skeleton, `clip:${name}`, () => {
       const bound = this.clips.bound(name, this.skeleton);
       if (!bound) return undefined;
-      s = this.arena ? new WasmSampledClip(bound, this.arena) : new JsSampledClip(bound);
-      this.sampled.set(name, s);
-    }
-    return s;
+      return this.arena ? new WasmSampledClip(bound, this.arena) : new JsSampledClip(bound);
+    });
   }
 
   private evaluateWeights(): void {

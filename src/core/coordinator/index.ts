@@ -5,4 +5,5 @@ export * from './message-bus.ts';
 export * from './plain-state.ts';
 export * from './clip-event-message.ts';
 export * from './coordinator.ts';
+export * from './bind-shared.ts';
 export * from './standard-nodes/index.ts';

@@ -5,7 +5,7 @@
  * extend this world rather than build another.
  */
 import type { ClipLibrary } from '../clip/index.ts';
-import { coordinatorArenaBytes, createCoordinator, type Coordinator, type CoordinatorSnapshot, type GroundQuery, type PoseNodeRegistry, type RootClaim, type RootState, type StepClock } from '../coordinator/index.ts';
+import { coordinatorArenaBytes, CoordinatorShared, createCoordinator, SHARED_ARENA_BYTES_PER_TYPE, type Coordinator, type CoordinatorSnapshot, type GroundQuery, type PoseNodeRegistry, type RootClaim, type RootState, type StepClock } from '../coordinator/index.ts';
 import { createSceneNavigation, type NavSnapshot, type SceneNavigation, type SceneNavigationOptions } from '../nav/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
 import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
@@ -193,12 +193,14 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     const clip = env.clips.get(name);
     if (clip) arenaBytes += types.size * wasmClipBytes(clip.nFrames, clip.joints.length, clip.t !== undefined);
   }
+  arenaBytes += types.size * SHARED_ARENA_BYTES_PER_TYPE;
   const arena = poseKernel === 'wasm' ? createWasmPoseArena({ capacityBytes: arenaBytes }) : undefined;
+  const shared = new CoordinatorShared(arena);
   const characters: WorldCharacter[] = sorted
     .map((c) => {
       const type = bindType(c.type, c.height);
       const coordinator = createCoordinator(type.plan, {
-        registry: env.registry, skeleton: type.skeleton, clips: env.clips, arena, ground: env.ground, morphTargets: env.morphTargets?.[c.type],
+        registry: env.registry, skeleton: type.skeleton, clips: env.clips, arena, shared, ground: env.ground, morphTargets: env.morphTargets?.[c.type],
       });
       for (const [name, value] of Object.entries(c.params ?? {})) coordinator.setParamNow(name, value);
       const n = type.skeleton.parents.length;

@@ -2,6 +2,7 @@
  * The gaze choreographer: reaction time, limits over random targets, the torso range while
  * running, a target crossing directly behind, bad targets, status and snapshot/restore.
  */
+import { CoordinatorShared, sharedBindServices } from '../../../src/core/coordinator/index.ts';
 import { describe, expect, test } from 'vitest';
 import { createBuiltinSkeleton } from '../../../src/assets/humanoid/index.ts';
 import { createClipLibrary } from '../../../src/core/clip/index.ts';
@@ -206,7 +207,7 @@ describe('gaze messages and status', () => {
     const reported: Diagnostic[] = [];
     const bind: BindContext = {
       skeleton, clips: createClipLibrary([]), mask: gazeType.defaultJoints(skeleton), id: 'gaze',
-      paramIndex: () => -1, clip: () => undefined, report: (d) => reported.push(d), morphTargets: [], morphWeights: new Float32Array(0),
+      paramIndex: () => -1, clip: () => undefined, report: (d) => reported.push(d), morphTargets: [], morphWeights: new Float32Array(0), ...sharedBindServices(new CoordinatorShared(), skeleton, 'test'),
     };
     const gaze = gazeType.create(GazeParamsSchema.parse({}), bind);
     gaze.receive({ type: 'gazeAt', data: { target: [0, 1.6, 2] } });

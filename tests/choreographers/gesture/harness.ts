@@ -9,7 +9,7 @@ import { createBuiltinClips } from '../../../src/assets/clips/index.ts';
 import { createBuiltinSkeleton } from '../../../src/assets/humanoid/index.ts';
 import { createClipLibrary, JsSampledClip, type ClipLibrary, type SampledClip } from '../../../src/core/clip/index.ts';
 import type { BindContext, Choreographer, ChoreographerType, FrameContext, Message, RootClaim, RootState } from '../../../src/core/coordinator/index.ts';
-import { copyPlainState } from '../../../src/core/coordinator/index.ts';
+import { copyPlainState, CoordinatorShared, sharedBindServices } from '../../../src/core/coordinator/index.ts';
 import type { Diagnostic } from '../../../src/core/diagnostics/index.ts';
 import { flatGround } from '../../../src/core/ground/index.ts';
 import { createPose, type Pose } from '../../../src/core/pose/index.ts';
@@ -92,7 +92,7 @@ export function makeRig<P>(type: ChoreographerType<P>, params: unknown = {}, opt
     },
     report: (d) => { reports.push(d); },
     morphTargets,
-    morphWeights: new Float32Array(morphTargets.length),
+    morphWeights: new Float32Array(morphTargets.length), ...sharedBindServices(new CoordinatorShared(), skeleton, 'test'),
   };
   const chor = type.create(type.paramsSchema.parse(params), bind);
   const root: RootState = { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 };

@@ -3,6 +3,7 @@
  * context and a frame context written by hand, and a root the test drives at 60 Hz (like
  * navigation does). Measures the toes joints in the world and the planted feet's slide.
  */
+import { CoordinatorShared, sharedBindServices } from '../../../src/core/coordinator/index.ts';
 import { createBuiltinClips } from '../../../src/assets/clips/index.ts';
 import { createBuiltinSkeleton } from '../../../src/assets/humanoid/index.ts';
 import { createClipLibrary, JsSampledClip, type ClipLibrary, type SampledClip } from '../../../src/core/clip/index.ts';
@@ -66,7 +67,7 @@ export function makeRig(params: Partial<LocomotionParams> = {}, ground: GroundQu
       return s;
     },
     report: (d) => { diagnostics.push(d); },
-    morphTargets: [], morphWeights: new Float32Array(0),
+    morphTargets: [], morphWeights: new Float32Array(0), ...sharedBindServices(new CoordinatorShared(), skeleton, 'test'),
   };
   const chor = locomotionType.create(locomotionType.paramsSchema.parse(params), bind);
   const root: RootState = { position: new Float64Array(3), velocity: new Float64Array(3), heading: 0, angularVelocity: 0 };

@@ -14,8 +14,7 @@ import {
 } from '../../../src/choreographers/physical-reaction/index.ts';
 import { createClipLibrary } from '../../../src/core/clip/index.ts';
 import {
-  createChoreographerRegistry, createCoordinator, createPoseNodeRegistry, type BindContext, type RootState,
-} from '../../../src/core/coordinator/index.ts';
+  createChoreographerRegistry, createCoordinator, createPoseNodeRegistry, type BindContext, type RootState, CoordinatorShared, sharedBindServices } from '../../../src/core/coordinator/index.ts';
 import type { Diagnostic } from '../../../src/core/diagnostics/index.ts';
 import { compilePoseGraph, validatePoseGraph, type PoseGraphDef } from '../../../src/core/posegraph/index.ts';
 import { namedMask } from '../../../src/core/skeleton/index.ts';
@@ -205,7 +204,7 @@ describe('physicalReaction', () => {
     const reports: Diagnostic[] = [];
     const bind: BindContext = {
       skeleton: sk, clips: createClipLibrary([]), mask: namedMask(sk, 'fullBody'), id: 'r',
-      paramIndex: () => -1, clip: () => undefined, report: (d) => reports.push(d), morphTargets: [], morphWeights: new Float32Array(0),
+      paramIndex: () => -1, clip: () => undefined, report: (d) => reports.push(d), morphTargets: [], morphWeights: new Float32Array(0), ...sharedBindServices(new CoordinatorShared(), sk, 'test'),
     };
     const c = createPhysicalReactionType(await rapier()).create(PhysicalReactionParamsSchema.parse({}), bind);
     c.receive({ type: 'impulse', data: { point: [0, Number.NaN, 0], impulse: [1, 0, 0] } });

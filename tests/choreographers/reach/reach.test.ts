@@ -3,6 +3,7 @@
  * limits never violated (reachable and unreachable targets), unreachable targets pointed at,
  * damping, statuses, stop's fade, bad targets and snapshot/restore.
  */
+import { CoordinatorShared, sharedBindServices } from '../../../src/core/coordinator/index.ts';
 import { describe, expect, test } from 'vitest';
 import { createBuiltinSkeleton } from '../../../src/assets/humanoid/index.ts';
 import { createClipLibrary } from '../../../src/core/clip/index.ts';
@@ -218,7 +219,7 @@ describe('reach status, stop and messages', () => {
     const reported: Diagnostic[] = [];
     const bind: BindContext = {
       skeleton, clips: createClipLibrary([]), mask: reachType.defaultJoints(skeleton), id: 'reach',
-      paramIndex: () => -1, clip: () => undefined, report: (d) => reported.push(d), morphTargets: [], morphWeights: new Float32Array(0),
+      paramIndex: () => -1, clip: () => undefined, report: (d) => reported.push(d), morphTargets: [], morphWeights: new Float32Array(0), ...sharedBindServices(new CoordinatorShared(), skeleton, 'test'),
     };
     const reach = reachType.create(ReachParamsSchema.parse({}), bind);
     reach.receive({ type: 'reachFor', data: { target: [-0.4, 1.2, 0.3] } });
