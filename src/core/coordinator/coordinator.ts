@@ -22,6 +22,7 @@ import type { PoseFilter, PoseNodeRegistry, PoseProbe } from './pose-node-types.
 import { createMessageBus, type MessageBus } from './message-bus.ts';
 import { copyPlainState } from './plain-state.ts';
 import { BlendDrop } from './blend-drop.ts';
+import type { Coordinator, CoordinatorSnapshot } from './coordinator-api.ts';
 import { CoordinatorShared, sharedBindServices } from './bind-shared.ts';
 
 /** Options for {@link createCoordinator}. */
@@ -66,68 +67,6 @@ export function coordinatorArenaBytes(plan: CompiledGraph): number {
   return (plan.nSlots + 1) * pose + layouts + wasmRestBytes(n);
 }
 
-/** Plain-data snapshot of a coordinator: parameters, choreographer/filter/probe state, shadows. */
-export interface CoordinatorSnapshot {
-  readonly current: Float64Array;
-  readonly target: Float64Array;
-  readonly nodeStates: readonly unknown[];
-  readonly slotT: readonly Float32Array[];
-  readonly slotR: readonly Float32Array[];
-  readonly refValid: Uint8Array;
-  readonly pending: readonly { readonly to: number; readonly message: Message }[];
-  readonly broadcasts: readonly Message[];
-}
-
-/** A running coordinator for one character. */
-export interface Coordinator {
-  readonly plan: CompiledGraph;
-  readonly skeleton: SkeletonDef;
-  /** The final pose, rewritten by every {@link Coordinator.update}. */
-  readonly finalPose: Pose;
-  /** Runs one frame and returns {@link Coordinator.finalPose}. Allocates: no. */
-  update(step: StepClock, root: RootState, rng: RandomSource): Pose;
-  paramNames(): readonly string[];
-  /** Sets a parameter's target; false for an unknown name. The value follows at its rate. */
-  setParam(name: string, target: number): boolean;
-  /** Sets a parameter's value and target at once (no smoothing); false for an unknown name. */
-  setParamNow(name: string, value: number): boolean;
-  /** The parameter's current (smoothed) value, or NaN for an unknown name. */
-  getParam(name: string): number;
-  getParamTarget(name: string): number;
-  choreographerIds(): readonly string[];
-  /**
-   * Queues a message for one choreographer (delivered next frame). False, with a diagnostic,
-   * for an unknown id or a message its type's schema refuses (so NaN never reaches a joint).
-   */
-  send(choreographerId: string, message: Message): boolean;
-  /** This frame's root-motion request (active when a choreographer drives the root). */
-  readonly rootClaim: RootClaim;
-  /** Morph target names and the weights the face choreographer writes (see BindContext). */
-  readonly morphTargets: readonly string[];
-  readonly morphWeights: Float32Array;
-  /** The latest diagnostics choreographers reported (at most MAX_COORDINATOR_DIAGNOSTICS), oldest first. */
-  diagnostics(): readonly Diagnostic[];
-  /** Empties the diagnostics list. */
-  clearDiagnostics(): void;
-  /** Publishes a broadcast from outside (delivered next frame to every choreographer). */
-  broadcast(message: Message): void;
-  /**
-   * Listens to every broadcast delivered to the choreographers; a listener hears a frame's
-   * broadcasts when that frame's update has finished (never in the middle of it), so what it
-   * does to the coordinator takes effect on the next frame, as it would from another thread
-   * (a coordinator in a pose worker, its listener in the simulation). Returns the unsubscribe.
-   */
-  subscribe(listener: (message: Message) => void): () => void;
-  /** A choreographer's provenance share of every joint at the output (a live view). */
-  shareOf(choreographerId: string): Float32Array | undefined;
-  /** True when level of detail bypasses the choreographer this frame. */
-  isBypassed(choreographerId: string): boolean;
-  status(choreographerId: string): string | undefined;
-  snapshot(): CoordinatorSnapshot;
-  restore(snapshot: CoordinatorSnapshot): void;
-  /** Frees what its choreographers hold outside the JS heap; it must not be updated afterwards. */
-  dispose(): void;
-}
 
 /**
  * Checks a message against the schemas its choreographer's type declares: the message with
@@ -551,6 +490,13 @@ class PoseCoordinator implements Coordinator {
     if (c === undefined) return undefined;
     const n = this.plan.nJoints;
     return this.shares.choreographer.subarray(c * n, (c + 1) * n);
+  }
+
+  shadowOf(id: string): { readonly pose: Pose; readonly mask: Uint8Array } | undefined {
+    const c = this.chorIndex.get(id);
+    if (c === undefined) return undefined;
+    const pc = this.plan.choreographers[c];
+    return { pose: this.slots[pc.slot], mask: pc.mask };
   }
 
   isBypassed(id: string): boolean {

@@ -108,5 +108,12 @@ describe('the coordinator drops a passive ragdoll from its blend', () => {
     let maxDiff = 0;
     for (let i = 0; i < co.finalPose.r.length; i++) maxDiff = Math.max(maxDiff, Math.abs(co.finalPose.r[i] - ref.finalPose.r[i]));
     expect(maxDiff).toBeGreaterThan(0.05);
+    // The ragdoll's shadow, for overlays: the live slot it writes, with its mask.
+    const shadow = co.shadowOf('react');
+    expect(shadow?.mask.some((m) => m === 1)).toBe(true);
+    let shadowDiff = 0;
+    for (let i = 0; i < co.finalPose.r.length; i++) shadowDiff = Math.max(shadowDiff, Math.abs(shadow!.pose.r[i] - ref.finalPose.r[i]));
+    expect(shadowDiff).toBeGreaterThan(0.05);
+    expect(co.shadowOf('nope')).toBeUndefined();
   });
 });
