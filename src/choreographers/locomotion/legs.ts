@@ -14,7 +14,7 @@
 import type { GroundQuery } from '../../core/coordinator/index.ts';
 import { solveTwoBone, TWO_BONE, TWO_BONE_ROT, twoBoneLocalRotations } from '../../core/ik/index.ts';
 import type { Pose } from '../../core/pose/index.ts';
-import { computeWorldTransforms, type SkeletonDef } from '../../core/skeleton/index.ts';
+import { ancestorClosure, computeWorldTransformsOf, type SkeletonDef } from '../../core/skeleton/index.ts';
 import type { LocomotionState } from './params.ts';
 
 /**
@@ -68,8 +68,12 @@ export class Legs {
   private readonly io = new Float64Array(TWO_BONE.SIZE);
   private readonly rot = new Float64Array(TWO_BONE_ROT.SIZE);
 
+  /** The leg joints, the hips and their ancestors: the only joints whose transforms it reads. */
+  private readonly chain: Int16Array;
+
   constructor(private readonly skeleton: SkeletonDef, private readonly legs: LegJoints) {
     const n = skeleton.parents.length;
+    this.chain = ancestorClosure(skeleton, [...legs.joints, legs.hips]);
     this.wt = new Float64Array(3 * n);
     this.wr = new Float64Array(4 * n);
   }
@@ -80,7 +84,7 @@ export class Legs {
    */
   apply(pose: Pose, state: LocomotionState, ground: GroundQuery): void {
     const inp = this.input, wt = this.wt, joints = this.legs.joints;
-    computeWorldTransforms(this.skeleton, pose.t, pose.r, wt, this.wr);
+    computeWorldTransformsOf(this.skeleton, this.chain, pose.t, pose.r, wt, this.wr);
     const rx = inp[0], ry = inp[1], rz = inp[2], sin = inp[3], cos = inp[4], dt = inp[5];
     // the release: a critically damped spring from the correction at toe-off back to zero
     const om = 1 / inp[6], ex = Math.exp(-om * dt), follow = 1 - Math.exp(-dt / inp[8]);

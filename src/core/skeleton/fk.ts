@@ -35,6 +35,44 @@ export function computeWorldTransforms(
 }
 
 /**
+ * `joints` and every ancestor of them, ascending (a joint's parent precedes it in a
+ * skeleton's order): the joints {@link computeWorldTransformsOf} must visit. Bind-time.
+ */
+export function ancestorClosure(skeleton: SkeletonDef, joints: ArrayLike<number>): Int16Array {
+  const keep = new Uint8Array(skeleton.parents.length);
+  for (let i = 0; i < joints.length; i++) {
+    for (let j = joints[i]; j >= 0 && keep[j] === 0; j = skeleton.parents[j]) keep[j] = 1;
+  }
+  const out: number[] = [];
+  keep.forEach((k, j) => { if (k === 1) out.push(j); });
+  return Int16Array.from(out);
+}
+
+/**
+ * computeWorldTransforms for the joints of `chain` only (an {@link ancestorClosure}): the
+ * same values for them, bit for bit; other joints of `worldT` / `worldR` are left as they are.
+ */
+export function computeWorldTransformsOf(
+  skeleton: SkeletonDef, chain: Int16Array, localT: FloatArray, localR: FloatArray,
+  worldT: FloatArray, worldR: FloatArray,
+): void {
+  const parents = skeleton.parents;
+  for (let i = 0; i < chain.length; i++) {
+    const j = chain[i], p = parents[j];
+    const j3 = 3 * j, j4 = 4 * j;
+    if (p < 0) {
+      worldT[j3] = localT[j3]; worldT[j3 + 1] = localT[j3 + 1]; worldT[j3 + 2] = localT[j3 + 2];
+      worldR[j4] = localR[j4]; worldR[j4 + 1] = localR[j4 + 1]; worldR[j4 + 2] = localR[j4 + 2]; worldR[j4 + 3] = localR[j4 + 3];
+      continue;
+    }
+    const p3 = 3 * p, p4 = 4 * p;
+    qRotateVec3(worldT, j3, worldR, p4, localT, j3);
+    worldT[j3] += worldT[p3]; worldT[j3 + 1] += worldT[p3 + 1]; worldT[j3 + 2] += worldT[p3 + 2];
+    qMultiply(worldR, j4, worldR, p4, localR, j4);
+  }
+}
+
+/**
  * Model-space matrices (16 floats per joint, column-major) from local transforms.
  * Writes `worldM`; `scratchM` is one 16-float scratch matrix the caller owns.
  */
