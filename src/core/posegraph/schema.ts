@@ -92,7 +92,11 @@ export const PoseGraphSchema = z.strictObject({
   /** Epsilon that keeps clamped parameters inside [e, 1 - e]; default 0.001. */
   epsilon: z.number().min(0).max(0.1).optional(),
   /** Editor-only node positions; the runtime never reads them. */
-  layout: z.record(z.string(), z.strictObject({ x: z.number(), y: z.number() })).optional(),
+  layout: z.record(z.string(), z.strictObject({
+    x: z.number(), y: z.number(),
+    /** Editor flags, applied by the editor (effectiveGraph) before the graph runs. */
+    mute: z.boolean().optional(), solo: z.boolean().optional(),
+  })).optional(),
 });
 
 /** A pose graph document. */
