@@ -133,8 +133,10 @@ class Gaze implements Choreographer {
     this.slotPitch = new Float64Array(k);
     this.cumYaw = new Float64Array(n);
     this.cumPitch = new Float64Array(n);
-    this.worldT = new Float64Array(3 * n);
-    this.worldR = new Float64Array(4 * n);
+    // Scratch (shared by the world's characters): written by FK at the start of each update.
+    const fk = bind.shared('fk', () => ({ t: new Float64Array(3 * n), r: new Float64Array(4 * n) }));
+    this.worldT = fk.t;
+    this.worldR = fk.r;
     if (k === 0) {
       bind.report(diagnostic('choreographer/missing-joints', ['nodes', bind.id], `gaze "${bind.id}": none of its chain joints (${params.chain.map((c) => c.joint).join(', ')}) is on this skeleton and in its joints; it passes its input through.`));
     }

@@ -21,7 +21,7 @@
 import type { SampledClip } from '../../core/clip/index.ts';
 import { clipEventMessages, type BindContext, type ClipEventMessage, type Choreographer, type ChoreographerType, type FrameContext, type Message } from '../../core/coordinator/index.ts';
 import { diagnostic } from '../../core/diagnostics/index.ts';
-import { createPose, setRestPose, type Pose } from '../../core/pose/index.ts';
+import { setRestPose, type Pose } from '../../core/pose/index.ts';
 import { maskJointList, namedMask } from '../../core/skeleton/index.ts';
 import { z } from '../../core/zod.ts';
 import { copyJointsOut, crossfadeStep, XF_DT, XF_FADE_TIME, XF_MAX_RATE_DEG_S, XF_SIZE } from '../../core/pose/index.ts';
@@ -128,8 +128,8 @@ class Gesture implements Choreographer {
   constructor(private readonly params: GestureParams, private readonly bind: BindContext) {
     const sk = bind.skeleton;
     this.joints = maskJointList(bind.mask);
-    this.poseA = createPose(sk);
-    this.poseB = createPose(sk);
+    // Scratch (shared by the world's characters): both are written before they are read.
+    [this.poseA, this.poseB] = bind.scratchPoses('ab', 2);
     this.rest = bind.clip(params.restClip) ?? null;
     const restSource = this.rest ? source('rest', params.restClip) : source('hold', '');
     this.state = {

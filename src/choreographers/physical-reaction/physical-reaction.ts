@@ -60,7 +60,7 @@ export interface PhysicalReactionState {
 class PhysicalReaction implements Choreographer {
   readonly state: PhysicalReactionState;
   private readonly layout: RagdollLayout;
-  private readonly sim: RagdollSim;
+  private ragdoll: RagdollSim | null = null;
   private readonly skeleton: SkeletonDef;
   private readonly mask: Uint8Array;
   /** The reaction and step the live Rapier world is at (-1: none). */
@@ -79,16 +79,24 @@ class PhysicalReaction implements Choreographer {
   private readonly inT: Float32Array;
   private readonly inR: Float32Array;
 
-  constructor(rapier: RapierModule, private readonly params: PhysicalReactionParams, private readonly bind: BindContext) {
+  /** The ragdoll, made on first use (most characters never react). Bind-time on first call. */
+  private get sim(): RagdollSim {
+    this.ragdoll ??= new RagdollSim(this.rapier, this.layout, this.skeleton, this.params);
+    return this.ragdoll;
+  }
+
+  constructor(private readonly rapier: RapierModule, private readonly params: PhysicalReactionParams, private readonly bind: BindContext) {
     const sk = bind.skeleton, n = sk.parents.length;
     this.skeleton = sk;
     this.mask = bind.mask;
-    this.layout = createRagdollLayout(sk);
-    this.sim = new RagdollSim(rapier, this.layout, sk, params);
-    this.ragWR = new Float64Array(4 * n);
-    this.feet = new FeetPin(sk);
-    this.inT = new Float32Array(3 * n);
-    this.inR = new Float32Array(4 * n);
+    // The layout, the feet pin and the scratch are the same for every character of the world;
+    // the ragdoll (a Rapier world and its buffers) is made at a character's first reaction.
+    this.layout = bind.shared('layout', () => createRagdollLayout(sk));
+    const scratch = bind.shared('scratch', () => ({ ragWR: new Float64Array(4 * n), inT: new Float32Array(3 * n), inR: new Float32Array(4 * n), feet: new FeetPin(sk) }));
+    this.ragWR = scratch.ragWR;
+    this.feet = scratch.feet;
+    this.inT = scratch.inT;
+    this.inR = scratch.inR;
     this.hipsBody = sk.humanoid.hips !== undefined ? this.layout.bodyOfJoint[sk.humanoid.hips] : -1;
     const h = sk.humanoid, legs = [h.hips, h.leftUpperLeg, h.leftLowerLeg, h.leftFoot, h.rightUpperLeg, h.rightLowerLeg, h.rightFoot];
     this.pinFeet = this.hipsBody >= 0 && legs.every((j) => j !== undefined && bind.mask[j] === 1);
@@ -150,7 +158,7 @@ class PhysicalReaction implements Choreographer {
     const s = this.state;
     s.phase = 'idle';
     s.nImpulses = 0;
-    this.sim.dispose();
+    this.ragdoll?.dispose();
     this.simReaction = -1;
     this.simElapsed = -1;
   }
@@ -292,7 +300,7 @@ class PhysicalReaction implements Choreographer {
   }
 
   dispose(): void {
-    this.sim.dispose();
+    this.ragdoll?.dispose();
   }
 
   status(): string {

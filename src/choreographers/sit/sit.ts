@@ -113,8 +113,8 @@ class Sit implements Choreographer {
     this.up = this.resolve(params.standUpClip);
     this.downEvents = this.eventsOf(this.down, params.sitDownClip);
     this.upEvents = this.eventsOf(this.up, params.standUpClip);
-    this.poseA = createPose(sk);
-    this.poseB = createPose(sk);
+    // Scratch (shared by the world's characters): both are written before they are read.
+    [this.poseA, this.poseB] = bind.scratchPoses('ab', 2);
     this.geo = this.measure();
     const num = new Float64Array(S_COUNT);
     num[S_PROGRESS] = 1; num[S_WEIGHT] = 1;

@@ -202,7 +202,7 @@ class PoseCoordinator implements Coordinator {
     this.previous = Float64Array.from(plan.params.defaults);
     this.weights = new Float64Array(plan.weights.constant.length);
     this.shares = createShareState(plan);
-    this.scratch = createBlendScratch(plan.nJoints);
+    this.scratch = shared.get(skeleton, 'coordinator:blendScratch', () => createBlendScratch(plan.nJoints));
     this.blendInputs = plan.blends.map((b) => Array.from(b.inputSlots, (s) => this.slots[s]));
     // One bound copy of each layout per world: the plan (and so its layouts) is the type's.
     this.wasmLayouts = plan.blends.map((b) => (arena ? shared.get(skeleton, `layout:${planId(plan)}:${b.nodeId}`, () => arena.bindLayout(b.layout, skeleton)) : null));
