@@ -13,11 +13,13 @@
  * and the split world's stage times (navigation, pose stage: hand-over to the last worker's
  * done). The pose-stage speedup is its median at 1 worker over that at 2 (N = 1000). Bytes
  * per character: `process.memoryUsage().rss` after the warm-up and a gc (every thread and
- * WASM memory included), the least-squares slope over N for each worker count. Sizes run
- * one after another in one process (for each N: every worker count), each disposed before
- * the next.
+ * WASM memory included), the least-squares slope over N for each worker count. Each row
+ * (a size and a worker count) runs in a fresh Node process with the same flags, so its rss is
+ * that world's alone (`--row N,K` runs one row here and prints it).
  */
+import { spawnSync } from 'node:child_process';
 import { performance } from 'node:perf_hooks';
+import { fileURLToPath } from 'node:url';
 import { setTimeout as sleep } from 'node:timers/promises';
 import { jsonPath } from '../src/core/diagnostics/index.ts';
 import { createSceneSimulation, loadStandardEnv, validateSceneDocument, worldSceneOf, type SceneSimulation } from '../src/runtime/scene/index.ts';
@@ -132,19 +134,44 @@ async function benchOne(n: number, workers: number, warmup: number, frames: numb
 const pass = (ok: boolean): string => (ok ? 'PASS' : 'FAIL');
 
 /** Runs the benchmark; prints a table and, with --json, one JSON line. */
+const ROW_PREFIX = 'FULLSTACK-ROW ';
+
+/**
+ * Runs one row in a fresh Node process (same flags), so that its rss holds that world alone:
+ * nothing an earlier size left behind. Returns the row it prints.
+ */
+function runRowInChild(n: number, workers: number, warmup: number, frames: number): Row {
+  const script = fileURLToPath(new URL('./run.ts', import.meta.url));
+  const r = spawnSync(process.execPath, [...process.execArgv, script, 'fullstack', '--row', `${n},${workers}`, '--warmup', String(warmup), '--frames', String(frames)], {
+    encoding: 'utf8', maxBuffer: 64 * 1024 * 1024, stdio: ['ignore', 'pipe', 'inherit'],
+  });
+  const line = r.stdout.split('\n').find((l) => l.startsWith(ROW_PREFIX));
+  if (r.status !== 0 || line === undefined) throw new Error(`[fullstack] row n=${n} workers=${workers} failed (exit ${r.status}): ${r.stdout.slice(-2000)}`);
+  // NaN (no stage times in one thread) travels as null in JSON
+  return JSON.parse(line.slice(ROW_PREFIX.length), (_k, v: unknown) => (v === null ? NaN : v)) as Row;
+}
+
 export async function run(args: string[]): Promise<void> {
   const json = args.includes('--json');
   const framesOpt = option(args, '--frames', '');
   const warmup = Number(option(args, '--warmup', '120'));
   const sizes = option(args, '--sizes', '150,500,1000,2000').split(',').map(Number);
   const workerCounts = option(args, '--workers', '0,1,2').split(',').map(Number);
-  const env = await loadStandardEnv();
+  const rowOpt = option(args, '--row', '');
+  if (rowOpt !== '') {
+    // One row in this process (the parent runs each row in a fresh one): print it as JSON.
+    const [n, w] = rowOpt.split(',').map(Number);
+    const frames = framesOpt !== '' ? Number(framesOpt) : n <= 1000 ? 300 : 180;
+    const row = await benchOne(n, w, warmup, frames, await loadStandardEnv());
+    console.log(`${ROW_PREFIX}${JSON.stringify(row)}`);
+    return;
+  }
   const rows: Row[] = [];
   const started = performance.now();
   for (const n of sizes) {
     const frames = framesOpt !== '' ? Number(framesOpt) : n <= 1000 ? 300 : 180;
     for (const w of workerCounts) {
-      const row = await benchOne(n, w, warmup, frames, env);
+      const row = runRowInChild(n, w, warmup, frames);
       rows.push(row);
       if (!json) console.error(`  [fullstack] n=${n} workers=${w}: ${frames} frames, median ${row.medianMs} ms (setup ${row.setupS.toFixed(1)} s)`);
     }

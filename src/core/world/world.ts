@@ -254,8 +254,31 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     });
     refreshWorldTransforms();
   };
-  /** Where restoreStart goes back to (a copy of every character's state, taken once). */
-  const start = snapshot();
+  // Where restoreStart goes back to: the roots, random streams and navigation as they were, and
+  // each coordinator as a fresh one over the same plan, made when needed, one at a time (a copy
+  // of every coordinator's first state, kept all along, would cost tens of KiB a character).
+  const startRoots = characters.map((c) => ({ rng: c.rng.state(), position: c.root.position.slice(), velocity: c.root.velocity.slice(), heading: c.root.heading, angularVelocity: c.root.angularVelocity }));
+  const startNavigation = navigation?.snapshot();
+  const restoreStart = (): void => {
+    if (navigation && startNavigation) navigation.restore(startNavigation);
+    frame = 0;
+    characters.forEach((c, i) => {
+      const r = startRoots[i];
+      c.rng.setState(r.rng);
+      c.root.position.set(r.position);
+      c.root.velocity.set(r.velocity);
+      c.root.heading = r.heading;
+      c.root.angularVelocity = r.angularVelocity;
+      claimed[i] = 0;
+      const type = bindType(sorted[i].type, sorted[i].height);
+      // JS kernel and data of its own: the same first state, nothing left in the world's arena
+      const fresh = createCoordinator(type.plan, { registry: env.registry, skeleton: type.skeleton, clips: env.clips, ground: env.ground, morphTargets: env.morphTargets?.[sorted[i].type] });
+      for (const [name, value] of Object.entries(sorted[i].params ?? {})) fresh.setParamNow(name, value);
+      c.coordinator.restore(fresh.snapshot());
+      fresh.dispose();
+    });
+    refreshWorldTransforms();
+  };
 
   return {
     get frame() { return frame; },
@@ -289,6 +312,6 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
       arena?.dispose();
     },
     restore,
-    restoreStart: () => restore(start),
+    restoreStart,
   };
 }

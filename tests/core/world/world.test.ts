@@ -60,6 +60,25 @@ describe('the world', () => {
     expect(w.poseHash()).toBe(later);
   });
 
+  test('restoreStart goes back to frame 0 exactly: the same poses as a fresh world, with either kernel', () => {
+    for (const kernel of ['wasm', 'js'] as const) {
+      const fresh = createWorld(twoCharacterScene(), env(kernel));
+      fresh.step(150);
+      const expected = fresh.poseHash();
+      const w = createWorld(twoCharacterScene(), env(kernel));
+      w.step(90);
+      w.characters[1].coordinator.setParam('wg', 0.8);
+      w.step(120);
+      expect(w.poseHash()).not.toBe(expected);
+      w.restoreStart();
+      expect(w.frame).toBe(0);
+      w.step(150);
+      expect(w.poseHash()).toBe(expected);
+      w.dispose();
+      fresh.dispose();
+    }
+  });
+
   test('an invalid scene is refused with the diagnostic that names the problem', () => {
     const scene = twoCharacterScene();
     scene.characters[1].type = 'ghost';
