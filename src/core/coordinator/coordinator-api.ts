@@ -67,6 +67,8 @@ export interface Coordinator {
    * (the mask) hold what it wrote; a bypassed or passive one's is stale or its input.
    */
   shadowOf(choreographerId: string): { readonly pose: Pose; readonly mask: Uint8Array } | undefined;
+  /** True when the choreographer is a transformer that passed its input through unchanged last frame (an idle ragdoll: see Choreographer.passive). */
+  isPassive(choreographerId: string): boolean;
   /** True when level of detail bypasses the choreographer this frame. */
   isBypassed(choreographerId: string): boolean;
   status(choreographerId: string): string | undefined;

@@ -499,6 +499,11 @@ class PoseCoordinator implements Coordinator {
     return { pose: this.slots[pc.slot], mask: pc.mask };
   }
 
+  isPassive(id: string): boolean {
+    const c = this.chorIndex.get(id);
+    return c !== undefined && this.plan.choreographers[c].inputSlot >= 0 && this.chors[c].passive?.() === true;
+  }
+
   isBypassed(id: string): boolean {
     const c = this.chorIndex.get(id);
     return c !== undefined && this.shares.bypassed[c] === 1;

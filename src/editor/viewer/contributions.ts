@@ -7,8 +7,8 @@
  * Shares come from weights alone, so a transformer that is idle this frame still holds its
  * weight's share although it only passes its input on (the default character type's ragdoll
  * sits at wp = 0.999 and is idle until a hit: by weight it "owns" 99.9 % of every joint).
- * Each row therefore also gives the effective shares: the shares of the transformers whose
- * status is 'idle' handed to the other contributors in proportion (exact for the usual
+ * Each row therefore also gives the effective shares: the shares of the passive transformers
+ * (Coordinator.isPassive) handed to the other contributors in proportion (exact for the usual
  * bypass blend, where the transformer and the rest blend the same input), and the bones are
  * coloured by those.
  */
@@ -25,7 +25,7 @@ export interface ContributionRow {
 }
 
 /** What the share functions read of a coordinator. */
-export type ShareSource = Pick<Coordinator, 'plan' | 'choreographerIds' | 'shareOf' | 'status'>;
+export type ShareSource = Pick<Coordinator, 'plan' | 'choreographerIds' | 'shareOf' | 'status' | 'isPassive'>;
 
 /** A coordinator's share views, looked up once (shareOf makes a view per call). */
 export interface BoundShares {
@@ -40,9 +40,6 @@ export interface BoundShares {
 
 /** Shares below this count as none (float noise of products of weights). */
 export const MIN_SHARE = 1e-6;
-
-/** The status of a transformer that passes its input on. */
-export const IDLE_STATUS = 'idle';
 
 /** Looks up every choreographer's share view and kind (bind-time: allocates). */
 export function bindShares(coordinator: ShareSource): BoundShares {
@@ -59,7 +56,7 @@ export function bindShares(coordinator: ShareSource): BoundShares {
 /** Marks the transformers that are idle now. Allocates: no. */
 export function refreshIdle(bound: BoundShares, coordinator: ShareSource): void {
   for (let c = 0; c < bound.ids.length; c++) {
-    bound.idle[c] = bound.transformer[c] === 1 && coordinator.status(bound.ids[c]) === IDLE_STATUS ? 1 : 0;
+    bound.idle[c] = bound.transformer[c] === 1 && coordinator.isPassive(bound.ids[c]) ? 1 : 0;
   }
 }
 

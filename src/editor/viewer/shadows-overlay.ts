@@ -13,7 +13,6 @@ import * as THREE from 'three';
 import type { Coordinator } from '../../core/coordinator/index.ts';
 import type { CharacterEntry } from './character-views.ts';
 import { choreographerColor } from './choreographer-colors.ts';
-import { IDLE_STATUS } from './contributions.ts';
 import { createFatLines, type FatLines } from './fat-lines.ts';
 import { ghostJoints, ghostSegments, shadowModelTransforms, type LocalPose } from './ghost-skeleton.ts';
 import type { Overlay, OverlayFrame } from './overlay.ts';
@@ -96,7 +95,7 @@ export function createShadowsOverlay(characters: readonly CharacterEntry[]): Ove
   const drawGhost = (c: CharacterGhosts, g: Ghost, frame: OverlayFrame): void => {
     const ch = c.entry.character;
     const co = ch.coordinator;
-    g.group.visible = !co.isBypassed(g.id) && !(g.isTransformer && co.status(g.id) === IDLE_STATUS);
+    g.group.visible = !co.isBypassed(g.id) && !(g.isTransformer && co.isPassive(g.id));
     if (!g.group.visible) return;
     shadowModelTransforms(ch.skeleton, g.pose, c.modelT, c.modelR);
     g.lines.commit(ghostSegments(ch.skeleton, g.mask, c.modelT, ch.root, g.lines.positions));

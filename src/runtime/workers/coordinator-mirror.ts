@@ -104,6 +104,8 @@ export class CoordinatorMirror implements Coordinator {
   clearDiagnostics(): void { this.reported.length = 0; }
   /** Provenance shares stay in the worker (the editor's monitor runs in one thread). */
   shareOf(): Float32Array | undefined { return undefined; }
+  /** Passivity is not mirrored (the pose worker's choreographers alone know it). */
+  isPassive(): boolean { return false; }
   /** Shadows live in the pose worker: a mirror has none. */
   shadowOf(): undefined { return undefined; }
   isBypassed(id: string): boolean { const c = this.chorIndex.get(id); return c !== undefined && this.bypassed[c] === 1; }
