@@ -36,16 +36,20 @@ const EYE_COLOR = 0x1d2230;
 /** Joints drawn in the body colour, so the trunk reads as one piece rather than beads. */
 const TORSO = ['hips', 'spine', 'chest', 'upperChest'] as const;
 
-// Scratch for update(): never allocate per frame.
-const _m = new THREE.Matrix4();
+// Scratch for the head in update(): never allocate per frame.
 const _p = new THREE.Vector3();
-const _d = new THREE.Vector3();
-const _s = new THREE.Vector3();
-const _q = new THREE.Quaternion();
-const _qParent = new THREE.Quaternion();
-const _qParentInv = new THREE.Quaternion();
-const _qAlign = new THREE.Quaternion();
-const _up = new THREE.Vector3(0, 1, 0);
+
+/** Matrix4.compose(position, quaternion, scale) written into `out` at `o` (column-major), as three.js does it. */
+function composeInto(out: Float32Array, o: number, px: number, py: number, pz: number, x: number, y: number, z: number, w: number, sx: number, sy: number, sz: number): void {
+  const x2 = x + x, y2 = y + y, z2 = z + z;
+  const xx = x * x2, xy = x * y2, xz = x * z2;
+  const yy = y * y2, yz = y * z2, zz = z * z2;
+  const wx = w * x2, wy = w * y2, wz = w * z2;
+  out[o] = (1 - (yy + zz)) * sx; out[o + 1] = (xy + wz) * sx; out[o + 2] = (xz - wy) * sx; out[o + 3] = 0;
+  out[o + 4] = (xy - wz) * sy; out[o + 5] = (1 - (xx + zz)) * sy; out[o + 6] = (yz + wx) * sy; out[o + 7] = 0;
+  out[o + 8] = (xz + wy) * sz; out[o + 9] = (yz - wx) * sz; out[o + 10] = (1 - (xx + yy)) * sz; out[o + 11] = 0;
+  out[o + 12] = px; out[o + 13] = py; out[o + 14] = pz; out[o + 15] = 1;
+}
 
 /** A cylinder from y = 0 (radius 1) to y = 1 (radius TAPER): one limb before scaling. */
 function createLimbGeometry(): THREE.BufferGeometry {
@@ -123,34 +127,46 @@ export function createSkeletonView(skeleton: SkeletonDef, options: SkeletonViewO
   const sphereArray = spheres.instanceMatrix.array as Float32Array;
 
   function update(worldT: Float32Array, worldR: Float32Array): void {
+    // Plain arithmetic on locals, the same operations in the same order as three.js's
+    // Vector3 / Quaternion / Matrix4.compose (so the same bits), without their objects: a
+    // double stored into a three.js vector field can box, and this runs for every limb of
+    // every character each frame.
     const parents = skeleton.parents;
     for (let i = 0; i < limbIndex.length; i++) {
       const j = limbIndex[i];
       const p = parents[j];
-      _p.fromArray(worldT, 3 * p);
-      _d.fromArray(worldT, 3 * j).sub(_p);
-      const len = _d.length();
+      const px = worldT[3 * p], py = worldT[3 * p + 1], pz = worldT[3 * p + 2];
+      let dx = worldT[3 * j] - px, dy = worldT[3 * j + 1] - py, dz = worldT[3 * j + 2] - pz;
+      const len = Math.sqrt(dx * dx + dy * dy + dz * dz);
       // The limb moves with its parent joint; carrying the parent's twist keeps it steady.
-      _qParent.fromArray(worldR, 4 * p);
-      _qParentInv.copy(_qParent).invert();
-      _d.applyQuaternion(_qParentInv);
-      if (len > 1e-6) _d.multiplyScalar(1 / len); else _d.copy(_up);
-      _qAlign.setFromUnitVectors(_up, _d);
-      _q.multiplyQuaternions(_qParent, _qAlign);
+      const ax = worldR[4 * p], ay = worldR[4 * p + 1], az = worldR[4 * p + 2], aw = worldR[4 * p + 3];
+      // d in the parent's frame: d rotated by the parent's inverse (its conjugate)
+      {
+        const qx = -ax, qy = -ay, qz = -az, qw = aw;
+        const tx = 2 * (qy * dz - qz * dy), ty = 2 * (qz * dx - qx * dz), tz = 2 * (qx * dy - qy * dx);
+        const rx = dx + qw * tx + qy * tz - qz * ty, ry = dy + qw * ty + qz * tx - qx * tz, rz = dz + qw * tz + qx * ty - qy * tx;
+        dx = rx; dy = ry; dz = rz;
+      }
+      if (len > 1e-6) { const k = 1 / len; dx *= k; dy *= k; dz *= k; } else { dx = 0; dy = 1; dz = 0; }
+      // the rotation taking +Y to d (setFromUnitVectors), normalized
+      let bx: number, by: number, bz: number, bw = dy + 1;
+      // (pointing down: a half turn about +Z, as three.js does)
+      if (bw < 1e-8) { bw = 0; bx = 0; by = 0; bz = 1; } else { bx = dz; by = 0; bz = -dx; }
+      const bl = Math.sqrt(bx * bx + by * by + bz * bz + bw * bw);
+      if (bl === 0) { bx = 0; by = 0; bz = 0; bw = 1; } else { const k = 1 / bl; bx *= k; by *= k; bz *= k; bw *= k; }
+      // parent * align
+      const x = ax * bw + aw * bx + ay * bz - az * by;
+      const y = ay * bw + aw * by + az * bx - ax * bz;
+      const z = az * bw + aw * bz + ax * by - ay * bx;
+      const w = aw * bw - ax * bx - ay * by - az * bz;
       const r = radii.segment[j];
-      _s.set(r, len, r);
-      _m.compose(_p, _q, _s);
-      _m.toArray(limbArray, 16 * i);
+      composeInto(limbArray, 16 * i, px, py, pz, x, y, z, w, r, len, r);
     }
     limbs.instanceMatrix.needsUpdate = true;
     for (let i = 0; i < sphereIndex.length; i++) {
       const j = sphereIndex[i];
       const r = sphereRadius[i];
-      _p.fromArray(worldT, 3 * j);
-      _q.identity();
-      _s.set(r, r, r);
-      _m.compose(_p, _q, _s);
-      _m.toArray(sphereArray, 16 * i);
+      composeInto(sphereArray, 16 * i, worldT[3 * j], worldT[3 * j + 1], worldT[3 * j + 2], 0, 0, 0, 1, r, r, r);
     }
     spheres.instanceMatrix.needsUpdate = true;
     if (headIndex >= 0) {

@@ -75,3 +75,22 @@ describe('computeBoneRadii', () => {
     expect(Math.abs(child.segment[skeleton.humanoid.leftLowerLeg!] - thigh / 2)).toBeLessThan(1e-4);
   });
 });
+
+describe('SkeletonView.update allocations', () => {
+  it('allocates nothing in src/viewer per frame (measured with the sampling heap profiler)', async () => {
+    const { sampleAllocations } = await import('../helpers/allocation.ts');
+    const view = createSkeletonView(skeleton);
+    const { worldT, worldR } = bentPose();
+    for (let i = 0; i < 3000; i++) { worldT[1] = 1 + (i % 7) * 1e-3; view.update(worldT, worldR); } // warm up the JIT
+    let best = Infinity;
+    for (let round = 0; round < 3 && best > 0; round++) {
+      const sites = await sampleAllocations(() => {
+        for (let i = 0; i < 5000; i++) { worldT[1] = 1 + (i % 7) * 1e-3; view.update(worldT, worldR); }
+      }, 128);
+      best = Math.min(best, sites.filter((s) => s.url.includes('/src/viewer/')).reduce((sum, s) => sum + s.bytes, 0));
+    }
+    // Under a byte per frame (a stray sample); the three.js-object version boxed about 1 KB.
+    expect(best).toBeLessThan(5000);
+    view.dispose();
+  });
+});
