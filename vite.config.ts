@@ -13,7 +13,7 @@ export default defineConfig({
     target: 'es2022',
     sourcemap: true,
     // Every page at the root: the demo, the character sheet, the navmesh worker page.
-    rollupOptions: { input: { main: 'index.html', characters: 'characters.html', nav: 'nav.html', choreographers: 'choreographers.html', scene: 'scene.html', editor: 'editor.html' } },
+    rollupOptions: { input: { main: 'index.html', demo: 'demo.html', characters: 'characters.html', nav: 'nav.html', choreographers: 'choreographers.html', scene: 'scene.html' } },
   },
   worker: { format: 'es' },
 });

@@ -7,7 +7,7 @@ const FRAMES = 90;
 async function openDemo(page: Page): Promise<void> {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/?test');
+  await page.goto('/demo.html?test');
   await page.waitForFunction(() => window.__adapt !== undefined);
   await page.evaluate(() => window.__adapt!.ready);
   expect(errors).toEqual([]);

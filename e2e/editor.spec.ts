@@ -4,7 +4,7 @@ import type { EditorTestHook } from '../src/editor/app/test-hook.ts';
 import { encodeSceneLink } from '../src/runtime/links/index.ts';
 
 /**
- * The editor (editor.html) in headless Chromium, used as a new user would:
+ * The editor (index.html, the app's main page) in headless Chromium, used as a new user would:
  * - it opens with the plaza playing;
  * - a pose graph edge drawn by dragging between two handles changes the pose at the same
  *   simulated time, and undo brings the old poses back;
@@ -32,7 +32,7 @@ async function openEditor(page: Page, query = SCENE, hash = ''): Promise<string[
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  await page.goto(`/editor.html?test&${query}${hash}`);
+  await page.goto(`/?test&${query}${hash}`);
   await page.waitForFunction(() => window.__adapt !== undefined);
   await page.evaluate(() => window.__adapt!.ready);
   return errors;
@@ -169,7 +169,7 @@ test('a shared link opens the same scene in a fresh browser context, to the same
   await expect.poll(async () => (await docOf(page)).characters[0].position).toEqual([-2, 0, -1]);
   await page.getByTestId('tb-share').click();
   const link = await page.getByTestId('share-link').inputValue();
-  expect(link).toMatch(/\/editor\.html#scene=1\./);
+  expect(link).toMatch(/:\d+\/#scene=1\./);
   await runTo(page, 90);
   const here = await hash(page);
 

@@ -34,7 +34,7 @@ async function importInNode(bytes: Uint8Array, fileName: string): Promise<Import
 async function openDemo(page: Page): Promise<string[]> {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/?test');
+  await page.goto('/demo.html?test');
   await page.waitForFunction(() => window.__adapt !== undefined);
   await page.evaluate(() => window.__adapt!.ready);
   return errors;

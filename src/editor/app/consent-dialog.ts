@@ -1,12 +1,12 @@
 /**
  * The question before a scene's remote assets are fetched (src/runtime/links
- * confirmRemoteAssets): the page's own `<dialog>` in editor.html, so it can be asked before
+ * confirmRemoteAssets): the page's own `<dialog>` in index.html (the editor page), so it can be asked before
  * the React app is up and a test can click it.
  */
 
 function part<T extends HTMLElement>(id: string): T {
   const e = document.getElementById(id);
-  if (e === null) throw new Error(`[editor] editor.html lacks #${id}`);
+  if (e === null) throw new Error(`[editor] index.html lacks #${id}`);
   return e as T;
 }
 

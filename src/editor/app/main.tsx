@@ -1,5 +1,5 @@
 /**
- * The editor page's entry (editor.html): loads the standard environment (Rapier and Recast
+ * The editor page's entry (index.html, the app's main page): loads the standard environment (Rapier and Recast
  * WebAssembly), opens the first document (a `#scene=` or `?scene=` link, else the plaza
  * example; a refused link opens a new scene and says why), starts the session and the React
  * app, and plays. A `#scene=` link pasted while the editor is open opens too (or says why
@@ -18,7 +18,7 @@ import { createUiState } from './ui-state.ts';
 
 function rootElement(): HTMLElement {
   const root = document.getElementById('root');
-  if (root === null) throw new Error('[editor] editor.html lacks #root');
+  if (root === null) throw new Error('[editor] index.html lacks #root');
   return root;
 }
 

@@ -108,7 +108,7 @@ function startPage(doc: Document): void {
   const canvas = doc.querySelector<HTMLCanvasElement>('#viewer');
   const panelHost = doc.querySelector<HTMLElement>('#params');
   const status = doc.querySelector<HTMLElement>('#status');
-  if (!canvas || !panelHost || !status) throw new Error('[demo] index.html lacks #viewer, #params or #status');
+  if (!canvas || !panelHost || !status) throw new Error('[demo] demo.html lacks #viewer, #params or #status');
   const viewer = createViewer(canvas, DEMO_CANVAS);
   const state: PageState = { viewer, panelHost, status, world: null, view: null, panel: null };
   page = state;

@@ -67,4 +67,4 @@ export const publicFetch: typeof fetch = async (input) => {
 };
 
 /** The page the tests pretend to be. */
-export const PAGE_URL = 'http://editor.test/editor.html';
+export const PAGE_URL = 'http://editor.test/index.html';
