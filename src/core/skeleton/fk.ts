@@ -18,20 +18,22 @@ export function computeWorldTransforms(
   worldT: FloatArray, worldR: FloatArray,
 ): void {
   const parents = skeleton.parents;
-  const n = parents.length;
-  for (let j = 0; j < n; j++) {
-    const p = parents[j];
-    const j3 = 3 * j, j4 = 4 * j;
-    if (p < 0) {
-      worldT[j3] = localT[j3]; worldT[j3 + 1] = localT[j3 + 1]; worldT[j3 + 2] = localT[j3 + 2];
-      worldR[j4] = localR[j4]; worldR[j4 + 1] = localR[j4 + 1]; worldR[j4 + 2] = localR[j4 + 2]; worldR[j4 + 3] = localR[j4 + 3];
-      continue;
-    }
-    const p3 = 3 * p, p4 = 4 * p;
-    qRotateVec3(worldT, j3, worldR, p4, localT, j3);
-    worldT[j3] += worldT[p3]; worldT[j3 + 1] += worldT[p3 + 1]; worldT[j3 + 2] += worldT[p3 + 2];
-    qMultiply(worldR, j4, worldR, p4, localR, j4);
+  for (let j = 0; j < parents.length; j++) worldTransformOf(parents, j, localT, localR, worldT, worldR);
+}
+
+/** One joint's model-space transform from its parent's (already computed) and its local one. */
+function worldTransformOf(parents: ArrayLike<number>, j: number, localT: FloatArray, localR: FloatArray, worldT: FloatArray, worldR: FloatArray): void {
+  const p = parents[j];
+  const j3 = 3 * j, j4 = 4 * j;
+  if (p < 0) {
+    worldT[j3] = localT[j3]; worldT[j3 + 1] = localT[j3 + 1]; worldT[j3 + 2] = localT[j3 + 2];
+    worldR[j4] = localR[j4]; worldR[j4 + 1] = localR[j4 + 1]; worldR[j4 + 2] = localR[j4 + 2]; worldR[j4 + 3] = localR[j4 + 3];
+    return;
   }
+  const p3 = 3 * p, p4 = 4 * p;
+  qRotateVec3(worldT, j3, worldR, p4, localT, j3);
+  worldT[j3] += worldT[p3]; worldT[j3 + 1] += worldT[p3 + 1]; worldT[j3 + 2] += worldT[p3 + 2];
+  qMultiply(worldR, j4, worldR, p4, localR, j4);
 }
 
 /**
@@ -57,19 +59,7 @@ export function computeWorldTransformsOf(
   worldT: FloatArray, worldR: FloatArray,
 ): void {
   const parents = skeleton.parents;
-  for (let i = 0; i < chain.length; i++) {
-    const j = chain[i], p = parents[j];
-    const j3 = 3 * j, j4 = 4 * j;
-    if (p < 0) {
-      worldT[j3] = localT[j3]; worldT[j3 + 1] = localT[j3 + 1]; worldT[j3 + 2] = localT[j3 + 2];
-      worldR[j4] = localR[j4]; worldR[j4 + 1] = localR[j4 + 1]; worldR[j4 + 2] = localR[j4 + 2]; worldR[j4 + 3] = localR[j4 + 3];
-      continue;
-    }
-    const p3 = 3 * p, p4 = 4 * p;
-    qRotateVec3(worldT, j3, worldR, p4, localT, j3);
-    worldT[j3] += worldT[p3]; worldT[j3 + 1] += worldT[p3 + 1]; worldT[j3 + 2] += worldT[p3 + 2];
-    qMultiply(worldR, j4, worldR, p4, localR, j4);
-  }
+  for (let i = 0; i < chain.length; i++) worldTransformOf(parents, chain[i], localT, localR, worldT, worldR);
 }
 
 /**

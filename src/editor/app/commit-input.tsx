@@ -1,8 +1,9 @@
 /**
- * A text field that edits on Enter or when it loses focus (not on every key), shows `value`
- * while not being edited, and shows why a text was refused under it. Escape drops the draft.
+ * The app's commit-on-enter field (src/editor/ui/commit-field.tsx with the app's classes),
+ * and reading a number from a field's text.
  */
-import { useState } from 'react';
+import type { ReactElement } from 'react';
+import { CommitField } from '../ui/commit-field.tsx';
 
 /** Props of {@link CommitInput}. */
 export interface CommitInputProps {
@@ -15,31 +16,9 @@ export interface CommitInputProps {
   readonly disabled?: boolean;
 }
 
-/** A commit-on-enter text field. */
-export function CommitInput({ value, onCommit, testId, label, placeholder, disabled = false }: CommitInputProps) {
-  const [draft, setDraft] = useState<string | null>(null);
-  const [error, setError] = useState<string | null>(null);
-  const commit = (): void => {
-    if (draft === null) return;
-    const why = draft === value ? null : onCommit(draft);
-    setError(why);
-    if (why === null) setDraft(null);
-  };
-  return (
-    <span className="ed-field">
-      <input
-        data-testid={testId} aria-label={label} value={draft ?? value} placeholder={placeholder} disabled={disabled}
-        className={error !== null ? 'ed-field-refused' : undefined}
-        onChange={(e) => setDraft(e.target.value)}
-        onBlur={commit}
-        onKeyDown={(e) => {
-          if (e.key === 'Enter') commit();
-          if (e.key === 'Escape') { setDraft(null); setError(null); }
-        }}
-      />
-      {error !== null && <span className="ed-field-error" data-testid={`${testId}-error`}>{error}</span>}
-    </span>
-  );
+/** A commit-on-enter text field in the app's style. */
+export function CommitInput(props: CommitInputProps): ReactElement {
+  return <CommitField {...props} classBase="ed-field" />;
 }
 
 /** Reads a finite number from a field's text, or says why not. */

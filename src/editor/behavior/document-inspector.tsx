@@ -6,7 +6,10 @@
  */
 import { useState, type ReactElement } from 'react';
 import type { ArgJson, ParamType, TreeParamDef } from '../../behavior/tree/index.ts';
-import { CommitField } from './commit-field.tsx';
+import { CommitField as SharedCommitField, type CommitFieldProps } from '../ui/commit-field.tsx';
+
+/** The behavior editor's field style. */
+const CommitField = (props: Omit<CommitFieldProps, 'classBase'>) => <SharedCommitField {...props} classBase="bt-field" />;
 import { eventArgRows, eventRoles } from './event-roles.ts';
 import {
   setEventArg, setEventMaxWait, setEventOnBusy, setEventPriority, setEventWhileSitting, setRoleActor,

@@ -1,6 +1,7 @@
 /**
  * A text field that edits a value on Enter or when it loses focus (not on every key), and
- * shows why a text was refused under it. While not being edited it shows `value`.
+ * shows why a text was refused under it. While not being edited it shows `value`; Escape
+ * drops the draft. Shared by the editor's inspectors (app) and the behavior editor.
  */
 import { useState, type ReactElement } from 'react';
 
@@ -14,10 +15,12 @@ export interface CommitFieldProps {
   readonly list?: string;
   readonly disabled?: boolean;
   readonly label?: string;
+  /** The CSS class of the wrapper; the input gets `<base>-refused`, the message `<base>-error`. */
+  readonly classBase: string;
 }
 
 /** A commit-on-enter text field. */
-export function CommitField({ value, onCommit, testId, placeholder, list, disabled = false, label }: CommitFieldProps): ReactElement {
+export function CommitField({ value, onCommit, testId, placeholder, list, disabled = false, label, classBase }: CommitFieldProps): ReactElement {
   const [draft, setDraft] = useState<string | null>(null);
   const [error, setError] = useState<string | null>(null);
   const commit = (): void => {
@@ -27,10 +30,10 @@ export function CommitField({ value, onCommit, testId, placeholder, list, disabl
     if (why === null) setDraft(null);
   };
   return (
-    <span className="bt-field">
+    <span className={classBase}>
       <input
         data-testid={testId} aria-label={label} value={draft ?? value} placeholder={placeholder} list={list} disabled={disabled}
-        className={error !== null ? 'bt-field-refused' : undefined}
+        className={error !== null ? `${classBase}-refused` : undefined}
         onChange={(e) => setDraft(e.target.value)}
         onBlur={commit}
         onKeyDown={(e) => {
@@ -38,7 +41,7 @@ export function CommitField({ value, onCommit, testId, placeholder, list, disabl
           if (e.key === 'Escape') { setDraft(null); setError(null); }
         }}
       />
-      {error !== null && <span className="bt-field-error" data-testid={`${testId}-error`}>{error}</span>}
+      {error !== null && <span className={`${classBase}-error`} data-testid={`${testId}-error`}>{error}</span>}
     </span>
   );
 }
