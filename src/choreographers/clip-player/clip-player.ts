@@ -47,6 +47,8 @@ class ClipPlayer implements Choreographer {
   private current: SampledClip | null = null;
   private currentEvents: readonly ClipEventMessage[] = [];
   private readonly events = new Map<string, ClipEventMessage[]>();
+  /** This frame's clip-time span [from, to) for broadcastEvents. */
+  private readonly span = new Float64Array(2);
 
   constructor(
     private readonly params: ClipPlayerParams,
@@ -106,15 +108,16 @@ class ClipPlayer implements Choreographer {
       s.done = true;
       s.playing = false;
     }
-    this.broadcastEvents(frame, b, prev, next, loop);
+    // The span goes over in an array: double arguments to a call V8 does not inline are boxed.
+    this.span[0] = prev; this.span[1] = next;
+    if (this.currentEvents.length > 0) this.broadcastEvents(frame, b, loop);
     s.time = loop && b.duration > 0 && next >= b.duration ? next - b.duration : next;
   }
 
-  /** Broadcasts the events in [from, to) of clip time, across a loop's wrap. */
-  private broadcastEvents(frame: FrameContext, b: BoundClip, from: number, to: number, loop: boolean): void {
+  /** Broadcasts the events in [span[0], span[1]) of clip time, across a loop's wrap. */
+  private broadcastEvents(frame: FrameContext, b: BoundClip, loop: boolean): void {
     const list = this.currentEvents;
-    if (list.length === 0) return;
-    const d = b.duration;
+    const from = this.span[0], to = this.span[1], d = b.duration;
     for (let i = 0; i < list.length; i++) {
       const t = list[i].data.time;
       const hit = (t >= from && t < to) || (loop && to > d && t + d >= from && t + d < to) || (!loop && to >= d && t === d && from < d);
