@@ -88,6 +88,12 @@ test('opens with the plaza playing, with no errors', async ({ page }) => {
   const start = await frame(page);
   await expect.poll(() => frame(page), { timeout: 30_000 }).toBeGreaterThan(start + 10);
   await expect(page.getByTestId('transport-pause')).toBeEnabled();
+  // the inspector's per-bone view: a walking character's legs are locomotion's
+  await page.getByTestId('outline-character-ann').click();
+  await page.getByTestId('insp-contributions').locator('summary').click();
+  const leg = page.getByTestId('insp-contrib-leftUpperLeg').locator('[data-choreographer="locomotion"]');
+  await expect(leg).toHaveCount(1);
+  expect(Number(await leg.getAttribute('data-share'))).toBeGreaterThan(0.9);
   expect(errors).toEqual([]);
 });
 

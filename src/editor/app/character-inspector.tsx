@@ -1,9 +1,11 @@
 /**
  * The inspector of a character: its position (metres) and heading (radians about +Y), its
  * character type and its personal tree, each edit one undoable transaction of the document
- * (which re-simulates the running scene to the same frame).
+ * (which re-simulates the running scene to the same frame); and the per-bone table of which
+ * choreographers make its final pose (contributions-table.tsx).
  */
 import { CommitInput, readNumber } from './commit-input.tsx';
+import { ContributionsTable } from './contributions-table.tsx';
 import { characterFieldTransaction, type CharacterField } from './doc-edits.ts';
 import { useApp, useDoc } from './session-context.ts';
 
@@ -60,6 +62,7 @@ export function CharacterInspector({ id }: { readonly id: string }) {
       {c.personal !== undefined && Object.keys(c.personal.args).length > 0 && (
         <p className="ed-note" data-testid="insp-char-args">args: {JSON.stringify(c.personal.args)}</p>
       )}
+      <ContributionsTable id={c.id} />
     </div>
   );
 }
