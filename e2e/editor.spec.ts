@@ -56,6 +56,7 @@ interface Doc {
     posegraph: { edges: { from: string; to: string }[]; nodes: { id: string; params?: Record<string, unknown> }[]; params: Record<string, { default: number }> };
   }[];
   events: Record<string, unknown>[];
+  camera?: { position: number[]; target: number[]; fov: number };
 }
 /** The editor's document, read from the page. */
 const docOf = (page: Page): Promise<Doc> =>
@@ -94,6 +95,19 @@ test('opens with the plaza playing, with no errors', async ({ page }) => {
   const leg = page.getByTestId('insp-contrib-leftUpperLeg').locator('[data-choreographer="locomotion"]');
   await expect(leg).toHaveCount(1);
   expect(Number(await leg.getAttribute('data-share'))).toBeGreaterThan(0.9);
+  // orbit the camera by dragging on empty ground, save the view into the scene, undo it
+  const before = (await docOf(page)).camera;
+  const box = (await page.getByTestId('viewport-canvas').boundingBox())!;
+  await page.mouse.move(box.x + box.width * 0.85, box.y + box.height * 0.9);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.8, { steps: 8 });
+  await page.mouse.up();
+  await page.getByTestId('viewport-save-view').click();
+  const saved = (await docOf(page)).camera;
+  expect(saved).toBeDefined();
+  expect(saved).not.toEqual(before);
+  await page.getByTestId('tb-undo').click();
+  expect((await docOf(page)).camera).toEqual(before);
   expect(errors).toEqual([]);
 });
 

@@ -2,13 +2,14 @@
  * Where the 3-D viewer sits in the app: the one module that knows which viewer it is. Today
  * it is the editor viewport of src/editor/viewer (`<Viewport>`: orbit camera, picking, drag
  * to move, overlays), fed the running simulation and the scene it runs; clicks select in the
- * document store and a drag's release becomes a document edit (which re-simulates). Before
+ * document store and a drag's release becomes a document edit (which re-simulates); "Save
+ * view" makes the orbit camera's view the scene's camera. Before
  * the first valid scene there is nothing to draw, and the slot says so.
  */
-import { useCallback } from 'react';
+import { useCallback, useRef } from 'react';
 import type { SceneDocument, SceneSimulation } from '../../runtime/scene/index.ts';
 import { selectionExists, type Selection } from '../document/index.ts';
-import { Viewport, type PickKind, type PickTarget } from '../viewer/index.ts';
+import { Viewport, type EditorViewport, type PickKind, type PickTarget } from '../viewer/index.ts';
 import { indexById } from './doc-edits.ts';
 import { useApp, useDoc, useRunner } from './session-context.ts';
 
@@ -54,5 +55,20 @@ interface RunningViewportProps {
 }
 
 function RunningViewport({ sim, scene, selection, onSelect, onMove }: RunningViewportProps) {
-  return <Viewport sim={sim} doc={scene} selection={selection} onSelect={onSelect} onMove={onMove} />;
+  const { session } = useApp();
+  const viewport = useRef<EditorViewport | null>(null);
+  const onViewport = useCallback((v: EditorViewport | null) => { viewport.current = v; }, []);
+  // The orbit camera's view becomes the scene's camera (where every viewer of it starts): an
+  // undoable edit that the running simulation does not read, so nothing re-simulates.
+  const saveView = (): void => {
+    const v = viewport.current;
+    if (v === null) return;
+    session.apply({ label: 'Save camera view', changes: [{ op: 'set', path: ['camera'], value: v.cameraView() }] });
+  };
+  return (
+    <>
+      <Viewport sim={sim} doc={scene} selection={selection} onSelect={onSelect} onMove={onMove} onViewport={onViewport} />
+      <button type="button" className="ed-save-view" data-testid="viewport-save-view" onClick={saveView} title="Start every viewer of this scene from this camera view">Save view</button>
+    </>
+  );
 }
