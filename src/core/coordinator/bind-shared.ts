@@ -68,8 +68,15 @@ export class CoordinatorShared {
   }
 }
 
-/** Arena bytes a world reserves per character type for shared data and scratch poses. */
-export const SHARED_ARENA_BYTES_PER_TYPE = 512 * 1024;
+/**
+ * Arena bytes a world reserves per bound character type (a skeleton) for shared data: room for
+ * 48 scratch poses and 16 bound blend layouts of up to 12 inputs over `nJoints` joints (the
+ * standard choreographers use 12 poses and one layout; each default-graph blend binds one
+ * more), plus 16 KiB. Reserved, not touched: pages no pose uses never become resident.
+ */
+export function sharedArenaBytes(nJoints: number): number {
+  return 48 * (32 * nJoints + 64) + 16 * (64 + nJoints * (16 + 4 * 15)) + 16384;
+}
 
 /** The BindContext services over `shared` for a choreographer of type `type` (its keys prefixed by the type). */
 export function sharedBindServices(shared: CoordinatorShared, skeleton: SkeletonDef, type: string): Pick<BindContext, 'shared' | 'scratchPoses' | 'blender'> {

@@ -5,7 +5,7 @@
  * extend this world rather than build another.
  */
 import type { ClipLibrary } from '../clip/index.ts';
-import { coordinatorArenaBytes, CoordinatorShared, createCoordinator, SHARED_ARENA_BYTES_PER_TYPE, type Coordinator, type CoordinatorSnapshot, type GroundQuery, type PoseNodeRegistry, type RootClaim, type RootState, type StepClock } from '../coordinator/index.ts';
+import { coordinatorArenaBytes, CoordinatorShared, createCoordinator, sharedArenaBytes, type Coordinator, type CoordinatorSnapshot, type GroundQuery, type PoseNodeRegistry, type RootClaim, type RootState, type StepClock } from '../coordinator/index.ts';
 import { createSceneNavigation, type NavSnapshot, type SceneNavigation, type SceneNavigationOptions } from '../nav/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
 import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
@@ -193,7 +193,7 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     const clip = env.clips.get(name);
     if (clip) arenaBytes += types.size * wasmClipBytes(clip.nFrames, clip.joints.length, clip.t !== undefined);
   }
-  arenaBytes += types.size * SHARED_ARENA_BYTES_PER_TYPE;
+  for (const t of types.values()) arenaBytes += sharedArenaBytes(t.skeleton.parents.length);
   const arena = poseKernel === 'wasm' ? createWasmPoseArena({ capacityBytes: arenaBytes }) : undefined;
   const shared = new CoordinatorShared(arena);
   const characters: WorldCharacter[] = sorted
