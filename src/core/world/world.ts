@@ -8,7 +8,7 @@ import type { ClipLibrary } from '../clip/index.ts';
 import { coordinatorArenaBytes, CoordinatorShared, createCoordinator, sharedArenaBytes, type Coordinator, type CoordinatorSnapshot, type GroundQuery, type PoseNodeRegistry, type RootClaim, type RootState, type StepClock } from '../coordinator/index.ts';
 import { createSceneNavigation, type NavSnapshot, type SceneNavigation, type SceneNavigationOptions } from '../nav/index.ts';
 import { compilePoseGraph } from '../posegraph/index.ts';
-import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose } from '../pose/index.ts';
+import { createWasmPoseArena, isWasmSimdSupported, wasmClipBytes, type Pose, type WasmPoseArena } from '../pose/index.ts';
 import { skeletonForType, validateWorldScene, type WorldSceneDef } from '../scene/index.ts';
 import { computeWorldTransforms, type SkeletonDef } from '../skeleton/index.ts';
 import { compareById, createPoseHasher, type PoseHasher } from './pose-hash.ts';
@@ -196,13 +196,19 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
   for (const t of types.values()) arenaBytes += sharedArenaBytes(t.skeleton.parents.length);
   const arena = poseKernel === 'wasm' ? createWasmPoseArena({ capacityBytes: arenaBytes }) : undefined;
   const shared = new CoordinatorShared(arena);
+  /** Character c's coordinator with its parameters set, in `kernel` memory (the world's, or none: JS and data of its own). */
+  const coordinatorFor = (c: (typeof sorted)[number], kernel: { arena?: WasmPoseArena; shared?: CoordinatorShared }): Coordinator => {
+    const type = bindType(c.type, c.height);
+    const coordinator = createCoordinator(type.plan, {
+      registry: env.registry, skeleton: type.skeleton, clips: env.clips, ...kernel, ground: env.ground, morphTargets: env.morphTargets?.[c.type],
+    });
+    for (const [name, value] of Object.entries(c.params ?? {})) coordinator.setParamNow(name, value);
+    return coordinator;
+  };
   const characters: WorldCharacter[] = sorted
     .map((c) => {
       const type = bindType(c.type, c.height);
-      const coordinator = createCoordinator(type.plan, {
-        registry: env.registry, skeleton: type.skeleton, clips: env.clips, arena, shared, ground: env.ground, morphTargets: env.morphTargets?.[c.type],
-      });
-      for (const [name, value] of Object.entries(c.params ?? {})) coordinator.setParamNow(name, value);
+      const coordinator = coordinatorFor(c, { arena, shared });
       const n = type.skeleton.parents.length;
       return {
         id: c.id, typeId: c.type, skeleton: type.skeleton, coordinator,
@@ -239,18 +245,22 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     })),
     navigation: navigation?.snapshot(),
   });
+  /** Puts character i's random stream and root back to `r`. */
+  const restoreRoot = (i: number, r: Pick<WorldSnapshot['characters'][number], 'rng' | 'position' | 'velocity' | 'heading' | 'angularVelocity'>): void => {
+    const c = characters[i];
+    c.rng.setState(r.rng);
+    c.root.position.set(r.position);
+    c.root.velocity.set(r.velocity);
+    c.root.heading = r.heading;
+    c.root.angularVelocity = r.angularVelocity;
+  };
   const restore = (s: WorldSnapshot): void => {
     if (navigation && s.navigation) navigation.restore(s.navigation);
     frame = s.frame;
     s.characters.forEach((cs, i) => {
-      const c = characters[i];
-      c.rng.setState(cs.rng);
-      c.root.position.set(cs.position);
-      c.root.velocity.set(cs.velocity);
-      c.root.heading = cs.heading;
-      c.root.angularVelocity = cs.angularVelocity;
+      restoreRoot(i, cs);
       claimed[i] = cs.rootClaimed ? 1 : 0;
-      c.coordinator.restore(cs.coordinator);
+      characters[i].coordinator.restore(cs.coordinator);
     });
     refreshWorldTransforms();
   };
@@ -263,17 +273,10 @@ export function createWorld(sceneInput: unknown, env: WorldEnv): World {
     if (navigation && startNavigation) navigation.restore(startNavigation);
     frame = 0;
     characters.forEach((c, i) => {
-      const r = startRoots[i];
-      c.rng.setState(r.rng);
-      c.root.position.set(r.position);
-      c.root.velocity.set(r.velocity);
-      c.root.heading = r.heading;
-      c.root.angularVelocity = r.angularVelocity;
+      restoreRoot(i, startRoots[i]);
       claimed[i] = 0;
-      const type = bindType(sorted[i].type, sorted[i].height);
       // JS kernel and data of its own: the same first state, nothing left in the world's arena
-      const fresh = createCoordinator(type.plan, { registry: env.registry, skeleton: type.skeleton, clips: env.clips, ground: env.ground, morphTargets: env.morphTargets?.[sorted[i].type] });
-      for (const [name, value] of Object.entries(sorted[i].params ?? {})) fresh.setParamNow(name, value);
+      const fresh = coordinatorFor(sorted[i], {});
       c.coordinator.restore(fresh.snapshot());
       fresh.dispose();
     });
