@@ -5,7 +5,7 @@
  * (src/editor/viewer/contributions.ts), in the colours of the viewport's ghost skeletons.
  * Refreshed with the running frame.
  */
-import { useMemo } from 'react';
+import { useMemo, useState } from 'react';
 import { choreographerCssColor, contributionRows } from '../viewer/index.ts';
 import { useRunner } from './session-context.ts';
 
@@ -13,13 +13,13 @@ import { useRunner } from './session-context.ts';
 export function ContributionsTable({ id }: { readonly id: string }) {
   const sim = useRunner((s) => s.sim);
   const frame = useRunner((s) => s.frame);
-  const rows = useMemo(() => {
-    const c = sim?.world.character(id);
-    return c === undefined ? [] : contributionRows(c.coordinator, c.skeleton);
-  }, [sim, id, frame]); // the frame: shares move with the parameters
-  if (rows.length === 0) return null;
+  const [open, setOpen] = useState(false);
+  const c = sim?.world.character(id);
+  // Rows are made only while the table is open (they are rebuilt each frame: shares move with the parameters).
+  const rows = useMemo(() => (open && c !== undefined ? contributionRows(c.coordinator, c.skeleton) : []), [open, c, frame]);
+  if (c === undefined) return null;
   return (
-    <details className="ed-contrib" data-testid="insp-contributions">
+    <details className="ed-contrib" data-testid="insp-contributions" open={open} onToggle={(e) => setOpen(e.currentTarget.open)}>
       <summary>Contributions per bone</summary>
       <table>
         <tbody>

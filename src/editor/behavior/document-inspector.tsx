@@ -6,10 +6,7 @@
  */
 import { useState, type ReactElement } from 'react';
 import type { ArgJson, ParamType, TreeParamDef } from '../../behavior/tree/index.ts';
-import { CommitField as SharedCommitField, type CommitFieldProps } from '../ui/commit-field.tsx';
-
-/** The behavior editor's field style. */
-const CommitField = (props: Omit<CommitFieldProps, 'classBase'>) => <SharedCommitField {...props} classBase="bt-field" />;
+import { CommitField } from './behavior-field.tsx';
 import { eventArgRows, eventRoles } from './event-roles.ts';
 import {
   setEventArg, setEventMaxWait, setEventOnBusy, setEventPriority, setEventWhileSitting, setRoleActor,

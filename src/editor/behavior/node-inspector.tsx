@@ -6,10 +6,7 @@
  */
 import type { ReactElement } from 'react';
 import type { NodeTypeRegistry } from '../../behavior/tree/index.ts';
-import { CommitField as SharedCommitField, type CommitFieldProps } from '../ui/commit-field.tsx';
-
-/** The behavior editor's field style. */
-const CommitField = (props: Omit<CommitFieldProps, 'classBase'>) => <SharedCommitField {...props} classBase="bt-field" />;
+import { CommitField } from './behavior-field.tsx';
 import { portFields, type PortField } from './inspector-model.ts';
 import type { NodeDiagnostic } from './node-diagnostics.ts';
 import { parsePortInput } from './port-input.ts';
